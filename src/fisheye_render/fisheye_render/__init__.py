@@ -1,0 +1,1 @@
+"""POV-Ray corridor world and the downward equidistant fisheye camera."""

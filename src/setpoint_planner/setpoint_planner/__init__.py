@@ -1,0 +1,1 @@
+"""Corridor setpoints from the vanishing-point attitude (seed eqs. 4.1, 4.2)."""
