@@ -1,0 +1,97 @@
+"""Planner core: eqs. 4.1/4.2 on synthetic rotations, the z freeze, the turn, the fallback, the stop."""
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from setpoint_planner.planner import CorridorPlanner, Phase, PlannerParams, advance_step, corridor_rotation
+
+R_BASE_CAM = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+
+
+def params(turn="left"):
+    return PlannerParams(step_m=1.0, altitude_m=1.5, turn_distance_m=2.5, stop_distance_m=2.5,
+                         turn=turn, turn_offset_m=1.2)
+
+
+def perfect_vision(R_world_base):
+    """The true R_cam_world for a vehicle attitude: (R_world_base R_base_cam)^T."""
+    return (R_world_base @ R_BASE_CAM).T
+
+
+def test_eq_4_1_recovers_the_corridor_frame():
+    R_wb = Rotation.from_euler("xyz", [0.1, -0.05, 0.7]).as_matrix()
+    R_corr = Rotation.from_euler("z", 0.02).as_matrix()
+    R_cw = (R_wb @ R_BASE_CAM).T @ R_corr
+    np.testing.assert_allclose(corridor_rotation(R_wb, R_BASE_CAM, R_cw), R_corr, atol=1e-12)
+
+
+def test_eq_4_2_step_has_its_z_frozen():
+    R = Rotation.from_euler("y", -0.2).as_matrix()  # a pitched estimate, as while accelerating
+    delta = advance_step(R, np.array([1.0, 0.0, 0.0]), 1.0)
+    assert delta[2] == 0.0
+    assert delta[0] == pytest.approx(np.cos(0.2))
+
+
+def test_setpoint_advances_cumulatively_along_the_corridor_at_fixed_altitude():
+    planner = CorridorPlanner(params())
+    R_wb = Rotation.from_euler("xyz", [0.05, 0.1, 0.0]).as_matrix()
+    sps = [planner.advance_setpoint(np.array([1.0, 0.0, 1.4]), R_wb, R_BASE_CAM, perfect_vision(R_wb), 30.0)
+           for _ in range(5)]
+    np.testing.assert_allclose(sps[-1].position, [6.0, 0.0, 1.5], atol=1e-9)
+    assert sps[-1].yaw == pytest.approx(0.0, abs=1e-12)
+
+
+def test_yaw_error_of_the_vision_tilts_the_step():
+    planner = CorridorPlanner(params())
+    R_wb = np.eye(3)
+    err = Rotation.from_euler("z", np.radians(2.0)).as_matrix()
+    sp = planner.advance_setpoint(np.zeros(3), R_wb, R_BASE_CAM, perfect_vision(R_wb) @ err, 30.0)
+    assert np.degrees(np.arctan2(sp.position[1], sp.position[0])) == pytest.approx(2.0, abs=1e-9)
+    assert np.degrees(sp.yaw) == pytest.approx(2.0, abs=1e-9)
+
+
+def test_rejected_frame_reuses_the_last_accepted_corridor_rotation():
+    planner = CorridorPlanner(params())
+    R_wb = np.eye(3)
+    err = Rotation.from_euler("z", np.radians(3.0)).as_matrix()
+    first = planner.advance_setpoint(np.zeros(3), R_wb, R_BASE_CAM, perfect_vision(R_wb) @ err, 30.0)
+    # The vehicle has since yawed: reusing R_world_corridor (not R_cam_world) keeps the same step.
+    R_wb2 = Rotation.from_euler("z", 0.3).as_matrix()
+    second = planner.advance_setpoint(np.zeros(3), R_wb2, R_BASE_CAM, None, 30.0)
+    np.testing.assert_allclose(second.position - first.position, first.position - [0.0, 0.0, 1.5], atol=1e-12)
+    assert planner.counters.fallbacks == 1 and planner.counters.accepted == 1
+
+
+def test_no_vision_yet_holds_position():
+    planner = CorridorPlanner(params())
+    sp = planner.advance_setpoint(np.array([1.0, 0.2, 1.5]), np.eye(3), R_BASE_CAM, None, 30.0)
+    np.testing.assert_allclose(sp.position, [1.0, 0.2, 1.5])
+    assert planner.counters.held_without_vision == 1
+
+
+@pytest.mark.parametrize("turn, sign", [("left", 1.0), ("right", -1.0)])
+def test_turn_puts_the_setpoint_on_the_next_centre_line_and_switches_axis(turn, sign):
+    planner = CorridorPlanner(params(turn))
+    R_wb = np.eye(3)
+    vision = perfect_vision(R_wb)
+    planner.advance_setpoint(np.array([36.0, 0.0, 1.5]), R_wb, R_BASE_CAM, vision, 4.0)
+    # Vehicle at x = 37.8, 2.2 m from the end wall at x = 40: the next centre line is x = 38.8.
+    sp = planner.advance_setpoint(np.array([37.8, 0.0, 1.5]), R_wb, R_BASE_CAM, vision, 2.2)
+    assert planner.phase is Phase.LAST_CORRIDOR
+    np.testing.assert_allclose(sp.position, [38.8, sign * 1.0, 1.5], atol=1e-9)
+    assert np.degrees(sp.yaw) == pytest.approx(sign * 90.0)
+    # Still facing the old end wall: the stop is not armed yet.
+    sp = planner.advance_setpoint(np.array([38.5, 0.3, 1.5]), R_wb, R_BASE_CAM, vision, 1.5)
+    assert planner.phase is Phase.LAST_CORRIDOR
+    np.testing.assert_allclose(sp.position, [38.8, sign * 2.0, 1.5], atol=1e-9)
+
+
+def test_stop_at_the_end_of_the_last_corridor_holds_position():
+    planner = CorridorPlanner(params(None))
+    R_wb = np.eye(3)
+    planner.advance_setpoint(np.array([60.0, 0.1, 1.5]), R_wb, R_BASE_CAM, perfect_vision(R_wb), 10.0)
+    sp = planner.advance_setpoint(np.array([67.6, 0.1, 1.5]), R_wb, R_BASE_CAM, perfect_vision(R_wb), 2.4)
+    assert planner.phase is Phase.COMPLETE
+    np.testing.assert_allclose(sp.position, [67.6, 0.1, 1.5])
+    again = planner.advance_setpoint(np.array([67.7, 0.1, 1.5]), R_wb, R_BASE_CAM, perfect_vision(R_wb), 2.3)
+    np.testing.assert_allclose(again.position, sp.position)
