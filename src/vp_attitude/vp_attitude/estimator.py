@@ -1,0 +1,170 @@
+"""The estimator core: one fisheye image -> R_cam_world, with acceptance (seed §3).
+
+`estimate_attitude` runs the stages in order (edges, great circles, vanishing
+directions, ordering, joint refit) and judges the evidence (step 5 of issue 4).
+Pure NumPy/OpenCV, no ROS: the node, the `estimate` CLI and tuning tools call it.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from fisheye_render.camera import FisheyeModel
+
+from .edges import detect_edges, to_gray
+from .great_circles import extract_planes
+from .params import VpParams
+from .rotation import order_rotation, rotation_angle_deg
+from .vanishing import refine_rotation, refit_direction, three_directions
+
+REJECT_REASONS: tuple[str, ...] = (
+    "size_mismatch",
+    "black_image",
+    "few_planes",
+    "no_directions",
+    "weak_directions",
+    "not_orthogonal",
+    "poor_fit",
+    "jump",
+)
+"""Every reason estimate_attitude can reject a frame for."""
+
+AXIS_COLOURS_RGB: np.ndarray = np.array([[255, 40, 40], [40, 230, 40], [60, 120, 255], [150, 150, 150]], np.uint8)
+"""Debug colours: world x (red), y (green), z (blue), unassigned (grey), as the seed's Fig. 3.4."""
+
+
+@dataclass(frozen=True)
+class VpResult:
+    """Outcome of one frame. R_cam_world is set whenever a rotation was computed."""
+
+    accepted: bool
+    reason: str                                   # "accepted" or one of REJECT_REASONS
+    R_cam_world: np.ndarray | None = None
+    planes: int = 0
+    planes_per_direction: tuple[int, int, int] = (0, 0, 0)  # world x, y, z
+    plane_normals: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    plane_labels: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # 0/1/2 world axis, -1
+    plane_support: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    edge_pixels: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.int32))  # (N, 2) u, v
+    edge_plane: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # (N,) plane or -1
+    fit_rms_deg: float = math.nan
+    orthogonality_deg: float = math.nan
+    jump_deg: float = math.nan
+    ms: float = 0.0
+
+
+def frame_rng(seed: int, stamp_ns: int) -> np.random.Generator:
+    """Deterministic generator for one frame (same seed and stamp, same result)."""
+    return np.random.default_rng([int(seed) & 0xFFFFFFFF, int(stamp_ns) & 0xFFFFFFFFFFFFFFFF])
+
+
+def estimate_attitude(
+    image: np.ndarray,
+    model: FisheyeModel,
+    R_cam_world_prior: np.ndarray,
+    params: VpParams,
+    rng: np.random.Generator,
+) -> VpResult:
+    """R_cam_world of one grey or RGB fisheye image, labelled after the prior."""
+    t0 = time.perf_counter()
+
+    def done(reason: str, **kw) -> VpResult:
+        return VpResult(accepted=reason == "accepted", reason=reason, ms=1e3 * (time.perf_counter() - t0), **kw)
+
+    gray = to_gray(image)
+    if gray.shape != (model.height, model.width):
+        return done("size_mismatch")
+    if int(gray.max()) < params.min_image_level:
+        return done("black_image")
+    edges = detect_edges(gray, model, params)
+    planes = extract_planes(edges, params, rng)
+    normals = planes.normals
+    found = dict(
+        planes=len(normals),
+        plane_normals=normals,
+        plane_labels=np.full(len(normals), -1, np.int64),
+        plane_support=planes.support,
+        edge_pixels=edges.pixels,
+        edge_plane=planes.point_plane,
+    )
+    if len(normals) < 2 * params.min_planes_per_direction:
+        return done("few_planes", **found)
+    directions = three_directions(
+        normals,
+        params.vp_threshold,
+        params.vp_confidence,
+        params.vp_inlier_ratio,
+        params.vp_max_iterations,
+        params.min_normal_separation_deg,
+        rng,
+    )
+    if directions is None:
+        return done("no_directions", **found)
+    R = order_rotation(directions, R_cam_world_prior)
+    R, _ = refine_rotation(normals, R, params.vp_threshold, iterations=2)
+    R, labels = refine_rotation(normals, R, params.refine_threshold)
+    per_dir = tuple(int(c) for c in np.bincount(labels[labels >= 0], minlength=3))
+    used = labels >= 0
+    residual = np.einsum("ij,ij->i", normals[used], R[:, labels[used]].T)
+    fit = dict(
+        R_cam_world=R,
+        plane_labels=labels,
+        planes_per_direction=per_dir,
+        fit_rms_deg=float(np.degrees(np.sqrt(np.mean(np.arcsin(np.abs(residual)) ** 2)))) if used.any() else math.nan,
+        orthogonality_deg=_orthogonality_error_deg(normals, labels, R, params.min_planes_per_direction),
+        jump_deg=rotation_angle_deg(R, R_cam_world_prior),
+    )
+    found.update(fit)
+    if sorted(per_dir)[1] < params.min_planes_per_direction:
+        return done("weak_directions", **found)
+    if not fit["orthogonality_deg"] <= params.max_orthogonality_error_deg:
+        return done("not_orthogonal", **found)
+    if not fit["fit_rms_deg"] <= params.max_fit_rms_deg:
+        return done("poor_fit", **found)
+    if not fit["jump_deg"] <= params.max_jump_deg:
+        return done("jump", **found)
+    return done("accepted", **found)
+
+
+def _orthogonality_error_deg(normals: np.ndarray, labels: np.ndarray, R: np.ndarray, min_planes: int) -> float:
+    """Largest |angle - 90 deg| between independent SVD refits of the well-supported directions."""
+    refits = [
+        refit_direction(normals[labels == j]) for j in range(3) if (labels == j).sum() >= max(2, min_planes)
+    ]
+    if len(refits) < 2:
+        return math.nan
+    errs = [
+        abs(90.0 - math.degrees(math.acos(min(1.0, abs(float(a @ b))))))
+        for i, a in enumerate(refits)
+        for b in refits[i + 1 :]
+    ]
+    return max(errs)
+
+
+def draw_debug(image: np.ndarray, model: FisheyeModel, result: VpResult) -> np.ndarray:
+    """RGB debug image: line projections in the colour of their direction (seed Figs. 3.3/3.4).
+
+    Pixels of planes assigned to world x/y/z are red/green/blue, of unassigned planes grey;
+    the vanishing points of the estimate (both signs) are circled in their axis colour.
+    """
+    gray = to_gray(image)
+    out = cv2.cvtColor((gray // 2).astype(np.uint8), cv2.COLOR_GRAY2RGB)
+    on_plane = result.edge_plane >= 0
+    if on_plane.any() and len(result.plane_labels):
+        label = result.plane_labels[result.edge_plane[on_plane]]
+        u, v = result.edge_pixels[on_plane, 0], result.edge_pixels[on_plane, 1]
+        if out.shape[:2] == (model.height, model.width):
+            out[v, u] = AXIS_COLOURS_RGB[np.where(label >= 0, label, 3)]
+    if result.R_cam_world is not None:
+        for j in range(3):
+            for sign in (1.0, -1.0):
+                ray = sign * result.R_cam_world[:, j]
+                if math.acos(np.clip(ray[2], -1.0, 1.0)) <= model.fov_rad / 2.0:
+                    u, v = model.project(ray[None, :])[0]
+                    colour = tuple(int(c) for c in AXIS_COLOURS_RGB[j])
+                    cv2.circle(out, (int(round(u)), int(round(v))), 7, colour, 2)
+    return out

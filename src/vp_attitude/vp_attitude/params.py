@@ -1,0 +1,94 @@
+"""VpParams: every threshold of the estimator, one field per ROS parameter.
+
+The defaults live only in config/vp_attitude_node.yaml (installed to the package's
+share directory); this module reads them, it does not repeat them.
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+NODE_NAME = "vp_attitude_node"
+PACKAGE = "vp_attitude"
+
+
+def default_params_path() -> Path:
+    """config/vp_attitude_node.yaml in the install share dir, else in the source tree."""
+    try:
+        from ament_index_python.packages import PackageNotFoundError, get_package_share_directory
+
+        try:
+            path = Path(get_package_share_directory(PACKAGE)) / "config" / f"{NODE_NAME}.yaml"
+            if path.is_file():
+                return path
+        except PackageNotFoundError:
+            pass
+    except ImportError:
+        pass
+    return Path(__file__).resolve().parent.parent / "config" / f"{NODE_NAME}.yaml"
+
+
+def load_parameter_dict(path: str | Path | None = None) -> dict:
+    """The `ros__parameters` mapping of vp_attitude_node in a params YAML."""
+    path = Path(path) if path is not None else default_params_path()
+    with open(path, encoding="utf-8") as fh:
+        data = yaml.safe_load(fh)
+    try:
+        return dict(data[NODE_NAME]["ros__parameters"])
+    except (KeyError, TypeError) as exc:
+        raise ValueError(f"{path}: no '{NODE_NAME}: ros__parameters:' mapping") from exc
+
+
+@dataclass(frozen=True)
+class VpParams:
+    """Estimator thresholds (meaning and defaults: config/vp_attitude_node.yaml)."""
+
+    blur_kernel: int
+    canny_low: float
+    canny_high: float
+    rim_margin_px: float
+    min_component_pixels: int
+    plane_hypotheses: int
+    plane_score_points: int
+    plane_inlier_deg: float
+    gradient_tolerance_deg: float
+    min_pair_separation_deg: float
+    max_planes_per_component: int
+    min_plane_pixels: int
+    min_plane_length_deg: float
+    vp_threshold: float
+    vp_confidence: float
+    vp_inlier_ratio: float
+    vp_max_iterations: int
+    min_normal_separation_deg: float
+    refine_threshold: float
+    min_planes_per_direction: int
+    max_orthogonality_error_deg: float
+    max_fit_rms_deg: float
+    max_jump_deg: float
+    reinit_after_rejections: int
+    min_image_level: int
+    seed: int
+
+    @classmethod
+    def from_dict(cls, values: dict) -> VpParams:
+        """Build from a mapping holding every field (extra keys are an error)."""
+        names = {f.name: f.type for f in dataclasses.fields(cls)}
+        unknown = set(values) - set(names)
+        missing = set(names) - set(values)
+        if unknown or missing:
+            raise ValueError(f"VpParams: unknown {sorted(unknown)}, missing {sorted(missing)}")
+        cast = {"int": int, "float": float}
+        return cls(**{k: cast[names[k]](v) for k, v in values.items()})
+
+    @classmethod
+    def load(cls, path: str | Path | None = None) -> VpParams:
+        """The defaults (installed YAML) or the node's section of another params file."""
+        return cls.from_dict(load_parameter_dict(path))
+
+    def replace(self, **changes) -> VpParams:
+        """A copy with some fields changed (types cast like from_dict)."""
+        return VpParams.from_dict({**dataclasses.asdict(self), **changes})

@@ -1,0 +1,151 @@
+"""Stage 3: vanishing (dominant) directions from projection-plane normals, seed §3.2.
+
+A direction v shared by parallel lines lies in all their projection planes, so
+n_i . v = 0 (eq. 3.2). Sequential RANSAC: v = n1 x n2 (eq. 3.1) from random pairs,
+votes |n_i . v| < threshold, iterations from eq. 3.3, SVD refit on the votes; the
+votes are removed and the next direction is searched orthogonal to the first.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .great_circles import smallest_eigvec
+
+
+def ransac_iterations(confidence: float, inlier_ratio: float, sample_size: int = 2) -> int:
+    """k = log(1 - p) / log(1 - w^s), eq. 3.3 (at least 1)."""
+    w_s = inlier_ratio**sample_size
+    if w_s >= 1.0:
+        return 1
+    if w_s <= 0.0:
+        raise ValueError("inlier_ratio must be positive")
+    return max(1, math.ceil(math.log(1.0 - confidence) / math.log(1.0 - w_s)))
+
+
+def refit_direction(normals: np.ndarray) -> np.ndarray:
+    """Least-squares v minimising sum (n_i . v)^2 with |v| = 1 (SVD, seed step 7)."""
+    return smallest_eigvec(normals.T @ normals)
+
+
+def dominant_direction(
+    normals: np.ndarray,
+    threshold: float,
+    confidence: float,
+    inlier_ratio: float,
+    max_iterations: int,
+    min_separation_deg: float,
+    rng: np.random.Generator,
+) -> tuple[np.ndarray | None, np.ndarray]:
+    """RANSAC for the direction most normals are orthogonal to; (v, inlier mask)."""
+    n = len(normals)
+    none = np.zeros(n, dtype=bool)
+    if n < 2:
+        return None, none
+    k = min(ransac_iterations(confidence, inlier_ratio), max_iterations)
+    pairs = rng.integers(0, n, size=(k, 2))
+    v = np.cross(normals[pairs[:, 0]], normals[pairs[:, 1]])
+    v_norm = np.linalg.norm(v, axis=1)
+    ok = v_norm > math.sin(math.radians(min_separation_deg))
+    if not ok.any():
+        return None, none
+    v = v[ok] / v_norm[ok, None]
+    votes = (np.abs(normals @ v.T) < threshold).sum(axis=0)
+    best = v[np.argmax(votes)]
+    return _refit(normals, best, threshold)
+
+
+def orthogonal_direction(
+    normals: np.ndarray, first: np.ndarray, threshold: float, min_separation_deg: float
+) -> tuple[np.ndarray | None, np.ndarray]:
+    """Best direction orthogonal to `first`: every normal n gives v = first x n (exhaustive)."""
+    none = np.zeros(len(normals), dtype=bool)
+    v = np.cross(first, normals)
+    v_norm = np.linalg.norm(v, axis=1)
+    ok = v_norm > math.sin(math.radians(min_separation_deg))
+    if not ok.any():
+        return None, none
+    v = v[ok] / v_norm[ok, None]
+    votes = (np.abs(normals @ v.T) < threshold).sum(axis=0)
+    best = v[np.argmax(votes)]
+    v2, inl = _refit(normals, best, threshold)
+    v2 = v2 - (v2 @ first) * first
+    return v2 / np.linalg.norm(v2), inl
+
+
+def _refit(normals: np.ndarray, v: np.ndarray, threshold: float) -> tuple[np.ndarray, np.ndarray]:
+    """SVD refit of v on its voters, then the voters of the refit."""
+    inl = np.abs(normals @ v) < threshold
+    if inl.sum() >= 2:
+        v = refit_direction(normals[inl])
+        inl = np.abs(normals @ v) < threshold
+    return v, inl
+
+
+def three_directions(
+    normals: np.ndarray,
+    threshold: float,
+    confidence: float,
+    inlier_ratio: float,
+    max_iterations: int,
+    min_separation_deg: float,
+    rng: np.random.Generator,
+) -> np.ndarray | None:
+    """(3, 3) columns v1, v2, v3 = v1 x v2 (arbitrary order and sign), or None."""
+    v1, inl1 = dominant_direction(
+        normals, threshold, confidence, inlier_ratio, max_iterations, min_separation_deg, rng
+    )
+    if v1 is None:
+        return None
+    rest = normals[~inl1]
+    v2, _ = orthogonal_direction(rest, v1, threshold, min_separation_deg)
+    if v2 is None:
+        return None
+    return np.column_stack([v1, v2, np.cross(v1, v2)])
+
+
+def label_planes(normals: np.ndarray, R: np.ndarray, threshold: float) -> np.ndarray:
+    """Column j of R each normal is orthogonal to (|n . r_j| < threshold, the nearest), else -1."""
+    if len(normals) == 0:
+        return np.zeros(0, dtype=np.int64)
+    d = np.abs(normals @ R)
+    label = np.argmin(d, axis=1)
+    label[d[np.arange(len(normals)), label] >= threshold] = -1
+    return label
+
+
+def refine_rotation(
+    normals: np.ndarray, R: np.ndarray, threshold: float, iterations: int = 4
+) -> tuple[np.ndarray, np.ndarray]:
+    """Joint least squares: min sum (n_i . R e_label(i))^2 over R in SO(3) (Gauss-Newton).
+
+    Returns the refined R and the labels of its inliers. Left perturbation
+    R <- exp([d]x) R: the residual changes by d . (r_j x n_i).
+    """
+    labels = label_planes(normals, R, threshold)
+    for _ in range(iterations):
+        use = labels >= 0
+        if use.sum() < 3:
+            break
+        n = normals[use]
+        c = R[:, labels[use]].T
+        r = np.einsum("ij,ij->i", n, c)
+        J = np.cross(c, n)
+        JtJ = J.T @ J
+        if np.linalg.cond(JtJ) > 1e8:
+            break
+        d = -np.linalg.solve(JtJ, J.T @ r)
+        R = _exp(d) @ R
+        labels = label_planes(normals, R, threshold)
+    return R, labels
+
+
+def _exp(w: np.ndarray) -> np.ndarray:
+    """Rodrigues' formula."""
+    theta = float(np.linalg.norm(w))
+    K = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+    if theta < 1e-12:
+        return np.eye(3) + K
+    K /= theta
+    return np.eye(3) + math.sin(theta) * K + (1.0 - math.cos(theta)) * K @ K
