@@ -22,6 +22,8 @@ setup(
     entry_points={
         "console_scripts": [
             'planner_node = setpoint_planner.node:main',
+            'recorder_node = setpoint_planner.recorder_node:main',
+            'run_report = setpoint_planner.run_report:main',
         ],
     },
 )

@@ -1,0 +1,213 @@
+"""The run supervisor behind ./scripts/sim.sh: every node as its own process, a progress
+line, a clean stop, and the run's summary (issue 5).
+
+Each node starts through scripts/run_node.sh (`ros2 run` on a real ROS install) with its
+package's params file and the run's overrides; the recorder starts first and stops last.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+from setpoint_planner.run_report import write_report
+
+QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
+EXIT_OK, EXIT_CRASH, EXIT_DIED = 0, 1, 2
+
+
+@dataclass
+class Progress:
+    """What the monitor has seen of the run."""
+
+    sim_time_s: float = 0.0
+    distance_m: float = 0.0
+    frames: int = 0
+    rejected: int = 0
+    mission_complete: bool = False
+    crashed: bool = False
+    first_wall: float | None = None
+    last_xyz: tuple[float, float, float] | None = None
+    notes: list[str] = field(default_factory=list)
+
+
+class MonitorNode(Node):
+    """Watches ground truth, vision status and diagnostics for the progress line and the end."""
+
+    def __init__(self, progress: Progress) -> None:
+        super().__init__("mission_monitor")
+        self.progress = progress
+        self.create_subscription(Odometry, "/ground_truth/odom", self.on_odom, QOS)
+        self.create_subscription(DiagnosticArray, "/vp_attitude/status", self.on_status, QOS)
+        self.create_subscription(DiagnosticArray, "/diagnostics", self.on_diagnostics, QOS)
+
+    def on_odom(self, msg: Odometry) -> None:
+        p = self.progress
+        if p.first_wall is None:
+            p.first_wall = time.monotonic()
+        xyz = (msg.pose.pose.position.x, msg.pose.pose.position.y, msg.pose.pose.position.z)
+        if p.last_xyz is not None:
+            p.distance_m += math.dist(xyz, p.last_xyz)
+        p.last_xyz = xyz
+        p.sim_time_s = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+    def on_status(self, msg: DiagnosticArray) -> None:
+        self.progress.frames += 1
+        if not msg.status or msg.status[0].level != DiagnosticStatus.OK:
+            self.progress.rejected += 1
+
+    def on_diagnostics(self, msg: DiagnosticArray) -> None:
+        for s in msg.status:
+            if s.name == "planner_node: mission" and s.message == "mission complete":
+                self.progress.mission_complete = True
+            elif s.name.startswith("dynamics_node") and s.level == DiagnosticStatus.ERROR and "crash" in s.message.lower():
+                self.progress.crashed = True
+
+
+@dataclass
+class Child:
+    name: str
+    proc: subprocess.Popen
+    log: Path
+
+
+def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path) -> list[Child]:
+    """Recorder first, dynamics (the clock and the lockstep) last."""
+    width, height = (int(v) for v in args.resolution.lower().split("x"))
+    sim = ["-p", "use_sim_time:=true"]
+    nodes = [
+        ("recorder_node", "setpoint_planner", [*sim, "-p", f"bag_path:={bag}"]),
+        ("planner_node", "setpoint_planner", [*sim, "-p", f"scene:={args.scene}"]),
+        ("vp_attitude_node", "vp_attitude", sim),
+        ("render_node", "fisheye_render", [*sim, "-p", f"scene:={args.scene}", "-p", f"period:={args.vision_period}",
+                                           "-p", f"width:={width}", "-p", f"height:={height}"]),
+        ("dynamics_node", "quad_dynamics", ["-p", f"scene:={args.scene}", "-p", f"vision_period:={args.vision_period}",
+                                            "-p", f"seed:={args.seed}"]),
+    ]
+    children = []
+    for exe, pkg, overrides in nodes:
+        log = log_dir / f"{exe}.log"
+        with log.open("w") as out:
+            proc = subprocess.Popen(
+                [args.run_node, pkg, exe, "--ros-args", "--params-file", params_file(pkg, exe), *overrides],
+                stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, start_new_session=True)
+        children.append(Child(exe, proc, log))
+    return children
+
+
+def params_file(pkg: str, exe: str) -> str:
+    from ament_index_python.packages import get_package_share_directory
+    return os.path.join(get_package_share_directory(pkg), "config", f"{exe}.yaml")
+
+
+def stop(children: list[Child], timeout_s: float = 15.0) -> None:
+    """SIGINT every node (recorder last), then SIGKILL whatever is still there."""
+    for group in (children[1:], children[:1]):
+        for c in group:
+            if c.proc.poll() is None:
+                c.proc.send_signal(signal.SIGINT)
+        deadline = time.monotonic() + timeout_s
+        for c in group:
+            try:
+                c.proc.wait(max(0.1, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                c.proc.kill()
+                c.proc.wait()
+
+
+def _interrupt(signum, frame) -> None:
+    raise KeyboardInterrupt
+
+
+def progress_line(p: Progress, wall_s: float) -> str:
+    rtf = p.sim_time_s / wall_s if wall_s > 0 else 0.0
+    return (f"[sim] t {p.sim_time_s:6.1f} s | flown {p.distance_m:5.1f} m | frames {p.frames:3d} | "
+            f"rejected {p.rejected:2d} | RTF {rtf:4.2f}")
+
+
+def run(args: argparse.Namespace) -> int:
+    name = args.name or f"{time.strftime('%Y%m%d-%H%M%S')}_{Path(args.scene).stem}_seed{args.seed}"
+    bag = Path(args.out) / name
+    if bag.exists():
+        print(f"error: {bag} exists already", file=sys.stderr)
+        return EXIT_DIED
+    bag.parent.mkdir(parents=True, exist_ok=True)
+    log_dir = Path(tempfile.mkdtemp(prefix="sim-logs-"))
+    progress = Progress()
+    rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
+    monitor = MonitorNode(progress)
+    children = start_nodes(args, bag, log_dir)
+    interrupted = False
+    signal.signal(signal.SIGTERM, _interrupt)
+    tty = sys.stdout.isatty()
+    last_print = 0.0
+    died: list[Child] = []
+    print(f"[sim] scene {args.scene}, seed {args.seed}, {args.resolution}, vision every {args.vision_period} s, "
+          f"up to {args.duration} s of sim time; bag {bag}", flush=True)
+    try:
+        while True:
+            rclpy.spin_once(monitor, timeout_sec=0.05)
+            died = [c for c in children if c.proc.poll() is not None]
+            wall = time.monotonic() - progress.first_wall if progress.first_wall else 0.0
+            if time.monotonic() - last_print > (1.0 if tty else 10.0):
+                last_print = time.monotonic()
+                print(("\r" if tty else "") + progress_line(progress, wall), end="" if tty else "\n", flush=True)
+            if died or progress.mission_complete or progress.crashed or progress.sim_time_s >= args.duration:
+                break
+    except KeyboardInterrupt:
+        interrupted = True
+    wall_time = time.monotonic() - progress.first_wall if progress.first_wall else 0.0
+    if tty:
+        print()
+    stop(children)
+    monitor.destroy_node()
+    rclpy.try_shutdown()
+    crashed = progress.crashed or any(c.name == "dynamics_node" and c.proc.returncode == 1 for c in died)
+    dead = [c for c in died if not (crashed and c.name == "dynamics_node")]
+    for c in dead:
+        print(f"[sim] {c.name} died (exit {c.proc.returncode}); last lines of its log:", file=sys.stderr)
+        print("".join(c.log.read_text().splitlines(keepends=True)[-15:]), file=sys.stderr)
+    target = bag / "logs" if bag.exists() else bag.with_name(bag.name + "-logs")
+    shutil.move(str(log_dir), str(target))
+    if not bag.exists():
+        print(f"[sim] no bag was written; node logs in {target}", file=sys.stderr)
+        return EXIT_DIED
+    summary = write_report(bag, args.scene, crashed=crashed, wall_time_s=wall_time, seed=args.seed,
+                           interrupted=interrupted, processes_died=[c.name for c in dead])
+    print(json.dumps({k: v for k, v in summary.items() if k != "recorded_counts"}, indent=2))
+    print(f"[sim] bag, summary.json, trajectory.png, errors.png and logs/ in {bag}")
+    if crashed:
+        return EXIT_CRASH
+    return EXIT_DIED if dead else EXIT_OK
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="sim.sh", description="Fly the corridor mission and record it.")
+    parser.add_argument("--scene", default="two_corridors")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--duration", type=float, default=150.0, help="sim seconds (default 150, as the seed)")
+    parser.add_argument("--vision-period", type=float, default=1.0)
+    parser.add_argument("--resolution", default="640x480")
+    parser.add_argument("--out", default="bags")
+    parser.add_argument("--name", default="", help="run folder name (default: date-time, scene, seed)")
+    parser.add_argument("--run-node", required=True, help="path of scripts/run_node.sh")
+    return run(parser.parse_args(argv))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

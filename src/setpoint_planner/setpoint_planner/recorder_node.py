@@ -1,0 +1,59 @@
+"""recorder_node: every contract topic, as raw CDR, into a run bag (INTERFACES.md, Bags)."""
+from __future__ import annotations
+
+import importlib
+import os
+import time
+
+import rclpy
+import yaml
+from ament_index_python.packages import get_package_share_directory
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+from setpoint_planner.bag import CONTRACT_TOPICS, RunBag
+
+QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
+
+
+def message_class(msgtype: str) -> type:
+    """'pkg/msg/Name' -> the rclpy message class."""
+    pkg, _, name = msgtype.split("/")
+    return getattr(importlib.import_module(f"{pkg}.msg"), name)
+
+
+class RecorderNode(Node):
+    """Subscribes raw to every contract topic and appends each message to the bag."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("recorder_node", **kwargs)
+        path = os.path.join(get_package_share_directory("setpoint_planner"), "config", "recorder_node.yaml")
+        with open(path) as f:
+            defaults = yaml.safe_load(f)["recorder_node"]["ros__parameters"]
+        self.declare_parameters("", list(defaults.items()))
+        bag_path = self.get_parameter("bag_path").value or os.path.join("bags", time.strftime("%Y%m%d-%H%M%S"))
+        self.bag = RunBag(bag_path)
+        for topic, msgtype in CONTRACT_TOPICS.items():
+            self.create_subscription(message_class(msgtype), topic,
+                                     lambda data, topic=topic: self.bag.write(topic, data), QOS, raw=True)
+        self.get_logger().info(f"recording {len(CONTRACT_TOPICS)} topics to {bag_path}")
+
+    def close(self) -> None:
+        """Finalise the bag and log what it holds."""
+        self.bag.close()
+        counts = ", ".join(f"{t} {n}" for t, n in self.bag.counts.items())
+        self.get_logger().info(f"bag {self.bag.path} closed: {counts}")
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    node = RecorderNode()
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.close()
+        node.destroy_node()
+        rclpy.try_shutdown()
