@@ -1,0 +1,163 @@
+"""In-process tests of vp_attitude_node: outputs, ordering, bad input, run-time parameters."""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pytest
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.parameter import Parameter
+from scipy.spatial.transform import Rotation
+from sensor_msgs.msg import CameraInfo, Image
+
+from fisheye_render.camera import R_BASE_CAM, FisheyeModel
+from synthetic import camera_rotation, corridor_segments, render_lines
+from vp_attitude.node import QOS, VpAttitudeNode
+from vp_attitude.rotation import rotation_angle_deg
+
+MODEL = FisheyeModel.default()
+R_TRUE = camera_rotation(np.radians(5.0), np.radians(-7.0), np.radians(30.0))
+GRAY = render_lines(MODEL, R_TRUE, np.array([10.0, 0.3, 1.5]), corridor_segments())
+
+
+class Harness:
+    """The node under test plus a peer that feeds it and records what it says."""
+
+    def __init__(self) -> None:
+        self.ctx = rclpy.Context()
+        rclpy.init(context=self.ctx)
+        self.node = VpAttitudeNode(context=self.ctx)
+        self.peer = rclpy.create_node("vp_test_peer", context=self.ctx)
+        self.pub_info = self.peer.create_publisher(CameraInfo, "/fisheye/camera_info", QOS)
+        self.pub_odom = self.peer.create_publisher(Odometry, "/odom", QOS)
+        self.pub_image = self.peer.create_publisher(Image, "/fisheye/image_raw", QOS)
+        self.received: list[tuple[str, object]] = []
+        self.peer.create_subscription(PoseStamped, "/vp_attitude/pose", lambda m: self.received.append(("pose", m)), QOS)
+        self.peer.create_subscription(
+            DiagnosticArray, "/vp_attitude/status", lambda m: self.received.append(("status", m)), QOS
+        )
+        self.executor = SingleThreadedExecutor(context=self.ctx)
+        self.executor.add_node(self.node)
+        self.executor.add_node(self.peer)
+        self._wait(lambda: self.pub_image.get_subscription_count() > 0 and self.node.pub_status.get_subscription_count() > 0)
+
+    def _wait(self, done, timeout: float = 10.0) -> None:
+        deadline = time.monotonic() + timeout
+        while not done():
+            assert time.monotonic() < deadline, "timed out"
+            self.executor.spin_once(timeout_sec=0.05)
+
+    def frame(self, sec: int, image: Image, info: bool = True, odom: bool = True) -> list[tuple[str, object]]:
+        """Send (CameraInfo, /odom,) image stamped sec; return what arrived up to its status."""
+        stamp = rclpy.time.Time(seconds=sec).to_msg()
+        if info:
+            self.pub_info.publish(camera_info(stamp))
+        if odom:
+            self.pub_odom.publish(odometry(stamp))
+        image.header.stamp = stamp
+        start = len(self.received)
+        self.pub_image.publish(image)
+        self._wait(lambda: any(k == "status" and m.header.stamp == stamp for k, m in self.received[start:]))
+        return self.received[start:]
+
+    def close(self) -> None:
+        self.executor.shutdown()
+        self.node.destroy_node()
+        self.peer.destroy_node()
+        rclpy.shutdown(context=self.ctx)
+
+
+def camera_info(stamp) -> CameraInfo:
+    f = MODEL.camera_info_fields()
+    msg = CameraInfo(width=f["width"], height=f["height"], distortion_model=f["distortion_model"])
+    msg.d, msg.k, msg.r, msg.p = f["d"], f["k"], f["r"], f["p"]
+    msg.header.stamp, msg.header.frame_id = stamp, "fisheye_optical_frame"
+    return msg
+
+
+def odometry(stamp) -> Odometry:
+    """/odom with the true attitude plus a 3-degree yaw error."""
+    R_world_base = (R_TRUE.T @ R_BASE_CAM.T)
+    R_world_base = Rotation.from_euler("z", 3.0, degrees=True).as_matrix() @ R_world_base
+    msg = Odometry()
+    msg.header.stamp, msg.header.frame_id, msg.child_frame_id = stamp, "world", "base_link"
+    q = Rotation.from_matrix(R_world_base).as_quat()
+    o = msg.pose.pose.orientation
+    o.x, o.y, o.z, o.w = (float(v) for v in q)
+    return msg
+
+
+def image_msg(array: np.ndarray, encoding: str = "mono8") -> Image:
+    ch = 1 if array.ndim == 2 else array.shape[2]
+    msg = Image(height=array.shape[0], width=array.shape[1], encoding=encoding, step=array.shape[1] * ch)
+    msg.header.frame_id = "fisheye_optical_frame"
+    msg.data = np.ascontiguousarray(array).tobytes()
+    return msg
+
+
+@pytest.fixture
+def harness():
+    h = Harness()
+    yield h
+    h.close()
+
+
+def status_of(received) -> tuple[int, str, dict]:
+    msg = [m for k, m in received if k == "status"][-1]
+    s = msg.status[0]
+    return s.level, s.message, {kv.key: kv.value for kv in s.values}
+
+
+def test_accepted_frame_pose_before_status(harness: Harness) -> None:
+    rgb = np.repeat(GRAY[:, :, None], 3, axis=2)
+    got = harness.frame(1, image_msg(rgb, "rgb8"))
+    assert [k for k, _ in got] == ["pose", "status"]
+    pose = got[0][1]
+    assert pose.header.stamp.sec == 1 and pose.header.frame_id == "fisheye_optical_frame"
+    o = pose.pose.orientation
+    R = Rotation.from_quat([o.x, o.y, o.z, o.w]).as_matrix()
+    assert rotation_angle_deg(R, R_TRUE) < 0.5
+    assert (pose.pose.position.x, pose.pose.position.y, pose.pose.position.z) == (0.0, 0.0, 0.0)
+    level, message, values = status_of(got)
+    assert level == DiagnosticStatus.OK and message == "accepted"
+    assert int(values["planes"]) > 50 and sum(map(int, values["planes_per_direction"].split(","))) > 50
+    assert float(values["ms"]) > 0.0
+
+
+@pytest.mark.parametrize(
+    "case, reason",
+    [
+        ("no_info", "no_camera_info"),
+        ("encoding", "bad_encoding"),
+        ("size", "size_mismatch"),
+        ("black", "black_image"),
+    ],
+)
+def test_bad_input_warns_publishes_no_pose_and_keeps_running(harness: Harness, case: str, reason: str) -> None:
+    image = {
+        "no_info": image_msg(GRAY),
+        "encoding": image_msg(np.repeat(GRAY[:, :, None], 3, axis=2), "bgr8"),
+        "size": image_msg(GRAY[:240, :320]),
+        "black": image_msg(np.zeros_like(GRAY)),
+    }[case]
+    got = harness.frame(1, image, info=case != "no_info")
+    assert [k for k, _ in got] == ["status"]
+    level, message, _ = status_of(got)
+    assert level == DiagnosticStatus.WARN and message == f"rejected: {reason}"
+    got = harness.frame(2, image_msg(GRAY))
+    assert [k for k, _ in got] == ["pose", "status"]
+    assert harness.node.counts[f"rejected_{reason}"] == 1 and harness.node.counts["accepted"] == 1
+
+
+def test_parameters_change_at_run_time(harness: Harness) -> None:
+    assert harness.node.set_parameters([Parameter("max_fit_rms_deg", value=0.001)])[0].successful
+    got = harness.frame(1, image_msg(GRAY))
+    assert status_of(got)[1] == "rejected: poor_fit"
+    assert not harness.node.set_parameters([Parameter("vp_threshold", value="wide")])[0].successful
+    assert harness.node.set_parameters([Parameter("max_fit_rms_deg", value=0.6)])[0].successful
+    got = harness.frame(2, image_msg(GRAY))
+    assert status_of(got)[1] == "accepted"
