@@ -1,0 +1,48 @@
+# Peter Corke's mdl_quadrotor (Robotics Toolbox) and the cascaded-PD gain sets of sl_quadrotor.
+# SI units throughout. Read by quad_dynamics.params.load_vehicle / load_gains.
+vehicle:
+  g: 9.81          # gravity, m/s^2
+  rho: 1.184       # air density, kg/m^3
+  M: 4.0           # total mass, kg
+  Jxx: 0.082       # inertia about body x, kg m^2
+  Jyy: 0.082       # inertia about body y, kg m^2
+  Jzz: 0.149       # inertia about body z, kg m^2
+  h: -0.007        # rotor height w.r.t. the centre of mass, Corke's z-down sign (negative: above), m
+  d: 0.315         # arm length (rotor hub distance from the centre), m
+  nb: 2            # blades per rotor
+  r: 0.165         # rotor radius, m
+  c: 0.018         # blade chord, m
+  Ct: 0.0048       # non-dimensional thrust coefficient (Cq = Ct * sqrt(Ct / 2))
+  e: 0.0           # flapping hinge offset, m
+  Mb: 0.005        # blade mass, kg
+  Mc: 0.010        # hub clamp mass, kg
+  ec: 0.004        # blade root clamp displacement, m
+  theta_tip_deg: 6.8    # blade tip angle, deg
+  theta_root_deg: 14.6  # blade root angle, deg
+  a: 5.5           # lift slope gradient, 1/rad
+  omega_min: 5.0   # rotor speed saturation, lower bound, rad/s (Annex C)
+  omega_max: 1000.0  # rotor speed saturation, upper bound, rad/s (Annex C)
+  motor_time_constant: 0.0  # first-order motor lag, s (0: no lag)
+  flapping: false  # blade flapping (a1s, b1s, eq. 2.1); the seed leaves it out
+
+# Cascaded PD gains (Annex C). Units: P_z, P_yaw, P_att in rad/s of rotor speed per metre / per rad;
+# D_* in seconds (derivative time, eqs. C.3, C.5, C.7); P_xy in rad of tilt per metre; D_xy in s.
+gains:
+  original:        # Corke's sl_quadrotor.mdl: P_z -40, P_yaw -100, P_pr -400, D_pr 0.1, P_xy 0.1, D_xy 2
+    P_z: 40.0
+    D_z: 1.0
+    P_yaw: 100.0
+    D_yaw: 1.0
+    P_xy: 0.1
+    D_xy: 2.0
+    P_att: 400.0
+    D_att: 0.1
+  improved:        # this project's (see the package README: how they were chosen)
+    P_z: 130.0
+    D_z: 1.05
+    P_yaw: 145.0
+    D_yaw: 2.1
+    P_xy: 0.3
+    D_xy: 0.9
+    P_att: 300.0
+    D_att: 0.2
