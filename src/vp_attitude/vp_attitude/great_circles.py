@@ -34,10 +34,11 @@ def smallest_eigvec(scatter: np.ndarray) -> np.ndarray:
 
 
 def _segment_sum(values: np.ndarray, keys: np.ndarray, count: int) -> np.ndarray:
-    """Sum of (n, d) rows per key in 0..count-1 (keys need not be sorted)."""
+    """Sum of (n, d) rows per key in 0..count-1; keys non-decreasing."""
     out = np.zeros((count, values.shape[1]))
-    for j in range(values.shape[1]):
-        out[:, j] = np.bincount(keys, weights=values[:, j], minlength=count)
+    if len(values):
+        first = np.flatnonzero(np.r_[True, keys[1:] != keys[:-1]])
+        out[keys[first]] = np.add.reduceat(values, first, axis=0)
     return out
 
 
@@ -90,9 +91,9 @@ def extract_planes(edges: EdgePixels, params: VpParams, rng: np.random.Generator
         for end in (0, 1):
             valid &= np.abs(np.einsum("kmj,kmj->km", pnorm[pairs[..., end]], h)) > cos_grad
         sample = act[f_c[:, None] + (rng.random((k_all, n_score)) * n_c[:, None]).astype(np.int64)]
-        d = np.abs(np.einsum("kmj,ksj->kms", h, rays[sample])) < sin_tol
-        g = np.abs(np.einsum("kmj,ksj->kms", h, pnorm[sample])) > cos_grad
-        score = np.where(valid, (d & g).sum(-1), -1)
+        d = np.abs(h @ rays[sample].transpose(0, 2, 1)) < sin_tol
+        g = np.abs(h @ pnorm[sample].transpose(0, 2, 1)) > cos_grad
+        score = np.where(valid, (d & g).view(np.uint8).sum(axis=-1, dtype=np.int32), -1)
         best = np.argmax(score, axis=1)
         found = score[np.arange(k_all), best] > 0
         hyp = h[np.arange(k_all), best]
@@ -101,10 +102,13 @@ def extract_planes(edges: EdgePixels, params: VpParams, rng: np.random.Generator
         slot[cand] = np.arange(k_all)
         on = slot[comp_a] >= 0
         idx, key = act[on], slot[comp_a[on]]
+        near = _inliers(rays[idx], pnorm[idx], hyp[key], 3.0 * sin_tol, cos_grad)
+        idx, key = idx[near], key[near]
         r_i, g_i = rays[idx], pnorm[idx]
         for _refit in range(2):
             inl = _inliers(r_i, g_i, hyp[key], sin_tol, cos_grad)
-            outer = (r_i[:, :, None] * r_i[:, None, :]).reshape(-1, 9)[inl]
+            r_in = r_i[inl]
+            outer = (r_in[:, :, None] * r_in[:, None, :]).reshape(-1, 9)
             scatter = _segment_sum(outer, key[inl], k_all).reshape(k_all, 3, 3)
             enough = np.bincount(key[inl], minlength=k_all) >= 2
             hyp = np.where(enough[:, None], smallest_eigvec(scatter), hyp)
