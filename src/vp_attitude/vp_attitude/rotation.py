@@ -9,6 +9,7 @@ from __future__ import annotations
 import itertools
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 _SIGNED_PERMUTATIONS: np.ndarray = np.array(
     [
@@ -43,5 +44,4 @@ def order_rotation(directions: np.ndarray, R_prior: np.ndarray) -> np.ndarray:
 
 def rotation_angle_deg(R_a: np.ndarray, R_b: np.ndarray) -> float:
     """Angle of R_a^T R_b in degrees."""
-    c = (np.trace(R_a.T @ R_b) - 1.0) / 2.0
-    return float(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))
+    return float(np.degrees(Rotation.from_matrix(R_a.T @ R_b).magnitude()))
