@@ -26,7 +26,8 @@ vehicle:
   flapping: false  # blade flapping (a1s, b1s, eq. 2.1); the seed leaves it out
 
 # Cascaded PD gains (Annex C). Units: P_z, P_yaw, P_att in rad/s of rotor speed per metre / per rad;
-# D_* in seconds (derivative time, eqs. C.3, C.5, C.7); P_xy in rad of tilt per metre; D_xy in s.
+# D_* in seconds (derivative time, eqs. C.3, C.5, C.7); P_xy in rad of tilt per metre; D_xy in s;
+# tilt_max bounds the pitch/roll demands of the xy loop, rad.
 gains:
   original:        # Corke's sl_quadrotor.mdl: P_z -40, P_yaw -100, P_pr -400, D_pr 0.1, P_xy 0.1, D_xy 2
     P_z: 40.0
@@ -37,6 +38,7 @@ gains:
     D_xy: 2.0
     P_att: 400.0
     D_att: 0.1
+    tilt_max: 1.5707963  # no bound in sl_quadrotor (90 deg)
   improved:        # this project's (see the package README: how they were chosen)
     P_z: 130.0
     D_z: 1.05
@@ -46,3 +48,4 @@ gains:
     D_xy: 0.9
     P_att: 300.0
     D_att: 0.2
+    tilt_max: 0.4    # 23 deg: needs 1.09 M g of thrust to hold altitude, inside the 1.35 M g margin

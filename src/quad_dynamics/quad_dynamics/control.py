@@ -48,8 +48,9 @@ class CascadedPD:
         exv, eyv = cy * ex + sy * ey, -sy * ex + cy * ey
         vxv, vyv = cy * s[6] + sy * s[7], -sy * s[6] + cy * s[7]
         # tilt demands: +pitch accelerates along +x_V, +roll along -y_V (FLU)
-        pitch_d = g.P_xy * (exv - g.D_xy * vxv)
-        roll_d = -g.P_xy * (eyv - g.D_xy * vyv)
+        lim = g.tilt_max
+        pitch_d = min(max(g.P_xy * (exv - g.D_xy * vxv), -lim), lim)
+        roll_d = min(max(-g.P_xy * (eyv - g.D_xy * vyv), -lim), lim)
         # attitude (C.7)
         w_theta = g.P_att * ((pitch_d - pitch) - g.D_att * pitch_rate)
         w_phi = g.P_att * ((roll_d - roll) - g.D_att * roll_rate)

@@ -90,7 +90,7 @@ class GainSet:
     """Cascaded PD gains of sl_quadrotor (eqs. C.3, C.5, C.7), ENU signs.
 
     P_z, P_yaw, P_att: rotor-speed rad/s per metre / per rad; P_xy: tilt rad per metre;
-    D_*: derivative times in seconds.
+    D_*: derivative times in seconds; tilt_max: bound on the pitch and roll demands, rad.
     """
 
     P_z: float
@@ -101,6 +101,7 @@ class GainSet:
     D_xy: float
     P_att: float
     D_att: float
+    tilt_max: float
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""Physics+control steps per second of quad_dynamics at the default step, on one core.
+
+One step = noisy measurement, cascaded PD control, mixer, one RK4 step of the rigid body
+(the work dynamics_node does per physics_dt), with the node's default configuration.
+Best of --repeats runs of --steps steps each. Last line: ``steps_per_second N``.
+
+    python benchmarks/bench_dynamics.py [--steps 20000] [--repeats 3]
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "src" / "quad_dynamics"))
+
+from quad_dynamics.params import NoiseParams, load_gains, load_vehicle  # noqa: E402
+from quad_dynamics.sim import QuadrotorSim  # noqa: E402
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--steps", type=int, default=20000)
+    ap.add_argument("--repeats", type=int, default=3)
+    args = ap.parse_args()
+    cfg = yaml.safe_load((ROOT / "src/quad_dynamics/config/dynamics_node.yaml").read_text())
+    p = cfg["dynamics_node"]["ros__parameters"]
+    vehicle = load_vehicle(p["vehicle_file"])
+    gains = load_gains(p["gains"], p["vehicle_file"])
+    noise = NoiseParams(p["noise_position_m"], p["noise_attitude_rad"], p["noise_velocity_mps"], p["noise_rate_radps"])
+    best = float("inf")
+    for i in range(args.repeats):
+        sim = QuadrotorSim(vehicle, gains, dt_s=p["physics_dt_s"], noise=noise, seed=i, start=tuple(p["start_pose"]))
+        sim.set_setpoint(5.0, 0.5, 1.8, 0.3)  # manoeuvring, not just hovering
+        t0 = time.perf_counter()
+        sim.step(args.steps)
+        elapsed = time.perf_counter() - t0
+        best = min(best, elapsed)
+        print(f"run {i}: {args.steps / elapsed:.0f} steps/s")
+    print(f"dt {p['physics_dt_s']} s, gains {p['gains']}, noise on, flapping {vehicle.flapping}, "
+          f"real-time factor at 1 kHz: {args.steps / best * p['physics_dt_s']:.1f}x")
+    print(f"steps_per_second {args.steps / best:.0f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

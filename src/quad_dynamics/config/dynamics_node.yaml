@@ -1,0 +1,30 @@
+dynamics_node:
+  ros__parameters:
+    vehicle_file: quadrotor.yaml   # vehicle parameters and gain sets; a bare name is looked up in this package's config/
+    gains: improved                # gain set: original (Corke's sl_quadrotor) or improved
+    physics_dt_s: 0.001            # fixed RK4 step (physics and control), s
+    odom_rate_hz: 100.0            # /clock, /odom, /ground_truth/odom, /range/front rate, sim time
+    start_pose: [1.0, 0.0, 1.5, 0.0]   # hover start: x, y, z (m, world) and yaw (rad)
+    seed: 0                        # seed of the measurement noise
+    noise_position_m: 0.005        # sigma of the position noise seen by the controller and on /odom, m
+    noise_attitude_rad: 0.002      # sigma of each Euler angle's noise, rad
+    noise_velocity_mps: 0.01       # sigma of the velocity noise, m/s
+    noise_rate_radps: 0.005        # sigma of each body rate's noise, rad/s
+    scene: two_corridors           # fisheye_render scene (name or path): walls for /range/front and collisions
+    collision_radius_m: 0.48       # vehicle radius for wall contact: arm d + rotor r, m
+    floor_contact_height_m: 0.1    # centre-of-mass height at which the vehicle touches the floor, m
+    ceiling_contact_margin_m: 0.1  # ceiling contact when z > scene height - this, m
+    range_min_m: 0.05              # /range/front min_range, m
+    range_max_m: 50.0              # /range/front max_range (beyond: +inf, REP-117), m
+    range_fov_rad: 0.05            # /range/front field_of_view, rad
+    lockstep: true                 # hold at every vision instant until /setpoint stamped t_k arrives
+    vision_period_s: 1.0           # vision instants t_k = k * vision_period, s
+    lockstep_timeout_s: 30.0       # wall seconds to wait for /setpoint at t_k before going on
+    startup_timeout_s: 30.0        # wall seconds to wait for a /setpoint publisher before t_0
+    startup_settle_s: 1.0          # wall seconds after a /setpoint publisher appeared, for discovery
+    real_time_factor: 1.0          # free-running mode (lockstep false): sim speed / wall-clock speed
+    timer_period_s: 0.001          # wall period of the stepping timer, s
+    wall_budget_s: 0.02            # wall time one timer callback may spend stepping, s
+    setpoint_max_distance_m: 5.0   # /setpoint further than this from the vehicle is rejected, m
+    setpoint_z_range_m: [0.0, 10.0]  # /setpoint z outside this is rejected, m
+    max_sim_time_s: 0.0            # stop (exit 0) at this sim time; 0: run until stopped

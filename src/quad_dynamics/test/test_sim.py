@@ -1,0 +1,137 @@
+"""Closed loop: hover, yaw, translation, noise determinism, crash checks, step-response targets."""
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from quad_dynamics.model import ROTOR_SIGNS
+from quad_dynamics.params import NoiseParams, load_gains, load_vehicle
+from quad_dynamics.sim import QuadrotorSim
+from quad_dynamics.step_response import SEED_TABLE, simulate_step, step_metrics
+
+V = load_vehicle()
+NOISE = NoiseParams(position=0.005, attitude=0.002, velocity=0.01, rate=0.005)
+
+
+@pytest.mark.parametrize("gains", ["original", "improved"])
+def test_hover_holds_within_1mm_for_10s(gains):
+    sim = QuadrotorSim(V, load_gains(gains), start=(1.0, 0.0, 1.5, 0.0))
+    worst = 0.0
+    for _ in range(100):
+        sim.step(100)
+        worst = max(worst, math.dist(sim.state[:3], (1.0, 0.0, 1.5)))
+    assert sim.t_ns == 10_000_000_000
+    assert worst < 1e-3
+    assert all(abs(abs(w) - V.omega0) < 0.005 * V.omega0 for w in sim.omega)
+    assert [math.copysign(1.0, w) for w in sim.omega] == list(ROTOR_SIGNS)
+
+
+def test_pure_yaw_turns_without_translating():
+    sim = QuadrotorSim(V, load_gains("improved"), start=(1.0, 0.0, 1.5, 0.0))
+    sim.set_setpoint(1.0, 0.0, 1.5, 1.0)
+    drift = 0.0
+    for _ in range(80):
+        sim.step(100)
+        drift = max(drift, math.dist(sim.state[:3], (1.0, 0.0, 1.5)))
+    assert sim.state[3] == pytest.approx(1.0, abs=0.01)  # positive yaw: turned left (CCW from above)
+    assert drift < 1e-3
+    assert max(abs(sim.state[4]), abs(sim.state[5])) < 1e-4
+
+
+def test_x_setpoint_moves_along_plus_x_and_y_along_plus_y():
+    for target, axis in (((2.0, 0.0, 1.5, 0.0), 0), ((1.0, 1.0, 1.5, 0.0), 1)):
+        sim = QuadrotorSim(V, load_gains("improved"))
+        sim.set_setpoint(*target)
+        sim.step(5000)
+        assert sim.state[axis] == pytest.approx(target[axis], abs=0.01)
+        assert abs(sim.state[1 - axis] - (1.0, 0.0)[1 - axis]) < 1e-3
+
+
+def test_yawed_vehicle_still_tracks_world_setpoints():
+    sim = QuadrotorSim(V, load_gains("improved"), start=(1.0, 0.0, 1.5, math.pi / 2))
+    sim.set_setpoint(2.0, -0.5, 1.5, math.pi / 2)
+    sim.step(6000)
+    np.testing.assert_allclose(sim.state[:3], [2.0, -0.5, 1.5], atol=0.01)
+
+
+def test_same_seed_gives_identical_trajectory_and_another_seed_does_not():
+    def run(seed):
+        sim = QuadrotorSim(V, load_gains("improved"), noise=NOISE, seed=seed)
+        sim.set_setpoint(3.0, 0.2, 1.7, 0.3)
+        out = []
+        for _ in range(20):
+            sim.step(100)
+            out.append(list(sim.state) + list(sim.measured))
+        return out
+
+    a, b, c = run(5), run(5), run(6)
+    assert a == b
+    assert a != c
+    # the noise is there, and on the scale configured
+    sim = QuadrotorSim(V, load_gains("improved"), noise=NOISE, seed=1)
+    err = []
+    for _ in range(500):
+        sim.step(1)
+        err.append(sim.measured[0] - sim.state[0])
+    assert 0.004 < np.std(err) < 0.006
+
+
+def test_noisy_hover_stays_close():
+    sim = QuadrotorSim(V, load_gains("improved"), noise=NOISE, seed=2)
+    worst = 0.0
+    for _ in range(50):
+        sim.step(100)
+        worst = max(worst, math.dist(sim.state[:3], (1.0, 0.0, 1.5)))
+    assert worst < 0.03
+
+
+def test_motor_lag_keeps_hover():
+    sim = QuadrotorSim(replace(V, motor_time_constant=0.02), load_gains("improved"))
+    sim.set_setpoint(1.5, 0.0, 1.5, 0.0)
+    sim.step(5000)
+    assert sim.state[0] == pytest.approx(1.5, abs=0.01)
+
+
+def test_crash_on_floor_contact():
+    sim = QuadrotorSim(V, load_gains("improved"), start=(1.0, 0.0, 1.5, 0.0))
+    sim.set_setpoint(1.0, 0.0, -5.0, 0.0)  # drive it into the floor
+    reason = None
+    while reason is None and sim.t_ns < 10_000_000_000:
+        sim.step(10)
+        reason = sim.crash_reason(floor_height=0.1, ceiling_height=3.0)
+    assert reason == "floor contact"
+    assert sim.state[2] <= 0.1
+    assert "floor contact at t=" in sim.crash(reason).describe()
+
+
+def test_crash_on_tilt_and_nan():
+    sim = QuadrotorSim(V, load_gains("improved"))
+    sim.state[5] = 1.7
+    assert sim.crash_reason(0.1) == "attitude beyond 90 deg"
+    sim.state[5] = float("nan")
+    assert sim.crash_reason(0.1) == "non-finite state"
+
+
+def test_improved_gains_meet_the_step_response_targets():
+    gains = load_gains("improved")
+    for axis in ("x", "y", "z", "yaw"):
+        t, y, peak = simulate_step(V, gains, axis, duration_s=8.0)
+        m = step_metrics(t, y)
+        assert m["overshoot_pct"] <= 1.0, axis
+        assert m["rise_time_s"] < SEED_TABLE["improved"][axis][1], axis
+        assert peak < V.omega_max, axis
+
+
+def test_original_gains_reproduce_the_seed_z_overshoot():
+    t, y, _ = simulate_step(V, load_gains("original"), "z", duration_s=8.0)
+    assert step_metrics(t, y)["overshoot_pct"] == pytest.approx(18.36, abs=0.5)
+
+
+def test_step_metrics_on_a_known_curve():
+    t = np.linspace(0, 10, 10001)
+    y = 1 - np.exp(-t)
+    m = step_metrics(t, y)
+    assert m["overshoot_pct"] == 0.0
+    assert m["rise_time_s"] == pytest.approx(math.log(9), abs=2e-3)
+    assert m["settling_time_s"] == pytest.approx(math.log(50), abs=2e-3)
