@@ -25,6 +25,7 @@ dynamics_node:
     real_time_factor: 1.0          # free-running mode (lockstep false): sim speed / wall-clock speed
     timer_period_s: 0.001          # wall period of the stepping timer, s
     wall_budget_s: 0.02            # wall time one timer callback may spend stepping, s
+    max_periods_per_callback: 1    # odometry periods per timer callback: 1 keeps depth-10 subscribers lossless in a shared executor
     setpoint_max_distance_m: 5.0   # /setpoint further than this from the vehicle is rejected, m
     setpoint_z_range_m: [0.0, 10.0]  # /setpoint z outside this is rejected, m
     max_sim_time_s: 0.0            # stop (exit 0) at this sim time; 0: run until stopped
