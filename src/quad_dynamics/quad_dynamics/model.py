@@ -64,7 +64,6 @@ class Mixer:
     """Control mixer: total thrust and body torques <-> rotor speeds (eqs. 2.11, C.1)."""
 
     def __init__(self, v: VehicleParams):
-        self.b, self.k, self.d = v.b, v.k, v.d
         self.w2_min, self.w2_max = v.omega_min**2, v.omega_max**2
         b, k, db = v.b, v.k, v.d * v.b
         self.matrix = np.array(  # eq. 2.11
@@ -100,12 +99,11 @@ class Quadrotor:
     def rotor_wrench(self, s, omega) -> tuple[float, float, float, float, float, float]:
         """Body force and torque (fx, fy, fz, tx, ty, tz) of the four rotors (eqs. 2.1-2.3)."""
         v = self.v
-        b, k = v.b, v.k
         if v.flapping:
             return self._flapping_wrench(s, omega)
+        b, d = v.b, v.d
         t = [b * w * w for w in omega]
-        d = v.d
-        tz = -k * sum(w * abs(w) for w in omega)
+        tz = -v.k * sum(w * abs(w) for w in omega)
         return (0.0, 0.0, t[0] + t[1] + t[2] + t[3], d * (t[1] - t[3]), d * (t[2] - t[0]), tz)
 
     def _flapping_wrench(self, s, omega) -> tuple[float, float, float, float, float, float]:
