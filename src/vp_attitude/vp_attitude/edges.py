@@ -63,22 +63,24 @@ def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> Edg
         gray = cv2.GaussianBlur(gray, (k, k), 0)
     edges = cv2.Canny(gray, params.canny_low, params.canny_high, L2gradient=True)
     edges = cv2.bitwise_and(edges, rim_mask(model, params.rim_margin_px))
-    count, labels, stats, _ = cv2.connectedComponentsWithStats(edges, connectivity=8)
+    _, labels, stats, _ = cv2.connectedComponentsWithStats(edges, connectivity=8, ltype=cv2.CV_32S)
     keep = stats[:, cv2.CC_STAT_AREA] >= params.min_component_pixels
     keep[0] = False
-    vs, us = np.nonzero(edges)
-    lab = labels[vs, us]
+    new_id = np.cumsum(keep) - 1
+    found = cv2.findNonZero(edges)
+    uv = np.zeros((0, 2), np.int32) if found is None else found.reshape(-1, 2)
+    lab = labels[uv[:, 1], uv[:, 0]]
     sel = keep[lab]
-    vs, us, lab = vs[sel], us[sel], lab[sel]
+    uv, lab = uv[sel], lab[sel]
     order = np.argsort(lab, kind="stable")
-    vs, us, lab = vs[order], us[order], lab[order]
-    kept_ids, component, sizes = np.unique(lab, return_inverse=True, return_counts=True)
-    starts = np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64)
+    uv, component = uv[order], new_id[lab[order]]
+    us, vs = uv[:, 0], uv[:, 1]
+    starts = np.concatenate([[0], np.cumsum(stats[keep, cv2.CC_STAT_AREA])]).astype(np.int64)
 
-    rays = _ray_table(model)[vs, us].astype(np.float64)
+    rays = _ray_table(model).reshape(-1, 3)[vs * model.width + us].astype(np.float64)
     pixel_normals = _gradient_normals(gray, us, vs, rays, model)
     return EdgePixels(
-        pixels=np.column_stack([us, vs]).astype(np.int32),
+        pixels=uv,
         rays=rays,
         pixel_normals=pixel_normals,
         component=component.astype(np.int64),
@@ -89,16 +91,12 @@ def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> Edg
 def _gradient_normals(
     gray: np.ndarray, us: np.ndarray, vs: np.ndarray, rays: np.ndarray, model: FisheyeModel
 ) -> np.ndarray:
-    """Normal of the great circle through each ray along the edge's image tangent."""
-    g = gray.astype(np.int16)
-    h, w = g.shape
-    u0, u1 = np.clip(us - 1, 0, w - 1), np.clip(us + 1, 0, w - 1)
-    v0, v1 = np.clip(vs - 1, 0, h - 1), np.clip(vs + 1, 0, h - 1)
-    gx = (2 * (g[vs, u1] - g[vs, u0]) + g[v0, u1] - g[v0, u0] + g[v1, u1] - g[v1, u0]).astype(float)
-    gy = (2 * (g[v1, us] - g[v0, us]) + g[v1, u0] - g[v0, u0] + g[v1, u1] - g[v0, u1]).astype(float)
+    """Normal of the great circle through each ray along the edge's image tangent (Sobel gradient)."""
+    flat = vs * gray.shape[1] + us
+    gx = cv2.Sobel(gray, cv2.CV_32F, 1, 0, ksize=3).reshape(-1)[flat]
+    gy = cv2.Sobel(gray, cv2.CV_32F, 0, 1, ksize=3).reshape(-1)[flat]
     norm = np.hypot(gx, gy)
     norm[norm == 0.0] = 1.0
-    tangent = np.column_stack([-gy / norm, gx / norm])
-    ahead = model.lift(np.column_stack([us, vs]) + tangent)
+    ahead = model.lift(np.column_stack([us - gy / norm, vs + gx / norm]))
     n = np.cross(rays, ahead)
     return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
