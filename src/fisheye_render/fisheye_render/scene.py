@@ -111,7 +111,7 @@ class Scene:
         with np.errstate(divide="ignore", invalid="ignore"):
             t = (w[:, 0] * e[:, 1] - w[:, 1] * e[:, 0]) / denom
             s = (w[:, 0] * u[1] - w[:, 1] * u[0]) / denom
-        hit = ok & (t >= 0.0) & (s >= -_EPS) & (s <= 1.0 + _EPS)
+        hit = ok & (t > _EPS) & (s >= -_EPS) & (s <= 1.0 + _EPS)
         return float(t[hit].min()) if hit.any() else math.inf
 
     def wall_clearance(self, xy) -> float | np.ndarray:

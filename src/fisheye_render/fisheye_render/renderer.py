@@ -1,0 +1,232 @@
+"""A long-lived POV-Ray 3.7 process that renders one fisheye frame per pose.
+
+POV-Ray's front end costs ~0.65 s of idle start-up per process, so one
+process runs in animation mode across frames in a private temporary
+directory. Each frame's SDL passes two barriers, each a ``file_exists()``
+on a FIFO: opening a FIFO for reading sleeps in open(2) until a writer
+comes, so POV-Ray waits without busy work. ``done.fifo`` (first in the SDL,
+from the second frame on) tells us the previous image is on disk; then the
+scene geometry is parsed while we wait for the next pose; ``go.fifo`` waits
+for the pose, written to ``pose.inc`` before it; ``ack.fifo`` says the pose
+was read. POV-Ray opens a FIFO more than once per ``file_exists`` (front end
+and parser), so a barrier is released by a "gate": we hold the FIFO open
+read-write until POV-Ray reaches the next barrier, which it cannot pass
+before we open that one's gate (go -> ack -> done -> go ...).
+"""
+from __future__ import annotations
+
+import collections
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+import threading
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from .camera import FisheyeModel
+from .scene import Scene
+from .sdl import camera_sdl, lights_sdl, scene_sdl
+
+POVRAY_PACKAGE = "povray"
+_TRACE_RE = re.compile(r"Trace Time:.*\(([0-9.]+) seconds\)")
+_LAST_FRAME = 99999999
+
+
+class RenderError(RuntimeError):
+    """A frame could not be rendered (POV-Ray failed, timed out or wrote a bad image)."""
+
+
+class PovrayMissing(RuntimeError):
+    """The POV-Ray executable is not installed."""
+
+
+@dataclass(frozen=True)
+class RenderQuality:
+    """POV-Ray render settings (+Q, +A, +WT)."""
+
+    quality: int = 9
+    antialias: bool = False
+    antialias_threshold: float = 0.3
+    threads: int = 2
+
+    def flags(self) -> list[str]:
+        aa = [f"+A{self.antialias_threshold}"] if self.antialias else ["-A"]
+        return [f"+Q{self.quality}", f"+WT{self.threads}"] + aa
+
+
+def find_povray(executable: str = "povray") -> str:
+    """Absolute path of the POV-Ray executable, or PovrayMissing naming the package."""
+    path = shutil.which(executable)
+    if path is None:
+        raise PovrayMissing(
+            f"POV-Ray executable {executable!r} not found: install the Debian package "
+            f"'{POVRAY_PACKAGE}' (sudo apt-get install {POVRAY_PACKAGE})"
+        )
+    return path
+
+
+def _rendezvous(path: Path, deadline: float, proc: subprocess.Popen) -> None:
+    """Wait until POV-Ray opens the FIFO ``path`` for reading (it is then at that barrier)."""
+    box: dict[str, int] = {}
+    opener = threading.Thread(target=lambda: box.setdefault("fd", os.open(path, os.O_WRONLY)), daemon=True)
+    opener.start()
+    while opener.is_alive():
+        opener.join(min(0.05, max(0.0, deadline - time.monotonic())))
+        if opener.is_alive() and (time.monotonic() >= deadline or proc.poll() is not None):
+            unblock = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
+            opener.join()
+            os.close(box["fd"])
+            os.close(unblock)
+            if proc.poll() is not None:
+                raise RenderError(f"POV-Ray exited with code {proc.returncode}")
+            raise RenderError("timed out")
+    os.close(box["fd"])
+
+
+class Renderer:
+    """Render fisheye frames of ``scene`` with ``model`` through one POV-Ray process.
+
+    ``render(R_world_base, p_world_base)`` returns the (H, W, 3) uint8 RGB image;
+    ``last_trace_s`` is POV-Ray's own trace time of that frame. Not thread-safe.
+    """
+
+    def __init__(
+        self,
+        scene: Scene,
+        model: FisheyeModel,
+        quality: RenderQuality = RenderQuality(),
+        timeout_s: float = 10.0,
+        povray: str = "povray",
+    ) -> None:
+        if model.width < model.height:
+            raise ValueError("the fisheye image circle is inscribed in the height: width must be >= height")
+        self.scene, self.model, self.quality, self.timeout_s = scene, model, quality, timeout_s
+        self.executable = find_povray(povray)
+        self.last_trace_s = float("nan")
+        self._dir = Path(tempfile.mkdtemp(prefix="fisheye_render_"))
+        (self._dir / "scene.pov").write_text(self._frame_sdl())
+        self._proc: subprocess.Popen | None = None
+        self._log: collections.deque[str] = collections.deque(maxlen=40)
+        self._traces: collections.deque[float] = collections.deque()
+        self._cond = threading.Condition()
+        self._frame = 0
+        self._gates: dict[str, int] = {}
+
+    def _frame_sdl(self) -> str:
+        done = '#if (frame_number > 1) #if (file_exists("done.fifo")) #end #end\n'
+        go = '#if (file_exists("go.fifo")) #end\n#include "pose.inc"\n#if (file_exists("ack.fifo")) #end\n'
+        return "#version 3.7;\n" + done + scene_sdl(self.scene) + go + lights_sdl()
+
+    def _start(self) -> None:
+        for name in ("go.fifo", "ack.fifo", "done.fifo"):
+            fifo = self._dir / name
+            if fifo.exists():
+                fifo.unlink()
+            os.mkfifo(fifo)
+        for old in self._dir.glob("frame*.png"):
+            old.unlink()
+        args = [
+            self.executable, "-D",
+            f"+W{self.model.width}", f"+H{self.model.height}", "+FN8",
+            "+KFI1", f"+KFF{_LAST_FRAME}", "+Oframe.png", *self.quality.flags(), "scene.pov",
+        ]
+        self._proc = subprocess.Popen(
+            args, cwd=self._dir, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+            text=True, errors="replace",
+        )
+        self._traces.clear()
+        self._frame = 0
+        threading.Thread(target=self._read_output, args=(self._proc,), daemon=True).start()
+
+    def _read_output(self, proc: subprocess.Popen) -> None:
+        for line in proc.stdout:
+            with self._cond:
+                self._log.append(line.rstrip())
+                m = _TRACE_RE.search(line)
+                if m and proc is self._proc:
+                    self._traces.append(float(m.group(1)))
+                    self._cond.notify_all()
+
+    def _reason(self, what: str) -> str:
+        errors = [line for line in self._log if "rror" in line]
+        return f"{what}: {errors[-1]}" if errors else what
+
+    def render(self, R_world_base: np.ndarray, p_world_base: np.ndarray) -> np.ndarray:
+        """Render base_link at (R_world_base, p_world_base); RenderError on any failure
+        (the process is then stopped and restarted on the next call)."""
+        if self._proc is None or self._proc.poll() is not None:
+            self._start()
+        proc = self._proc
+        deadline = time.monotonic() + self.timeout_s
+        try:
+            (self._dir / "pose.inc").write_text(camera_sdl(self.model, R_world_base, p_world_base))
+            self._pass("go", "done", deadline, proc)
+            self._pass("ack", "go", deadline, proc)
+            self._frame += 1
+            self._pass("done", "ack", deadline, proc)
+            self.last_trace_s = self._pop_trace(deadline)
+            return self._read_image(self._dir / f"frame{self._frame:0{len(str(_LAST_FRAME))}d}.png")
+        except RenderError as exc:
+            self.stop()
+            raise RenderError(self._reason(str(exc))) from None
+
+    def _pass(self, barrier: str, previous: str, deadline: float, proc: subprocess.Popen) -> None:
+        """Wait for POV-Ray at ``barrier``, hold its gate open, close the ``previous`` gate."""
+        _rendezvous(self._dir / f"{barrier}.fifo", deadline, proc)
+        self._close_gate(previous)
+        self._gates[barrier] = os.open(self._dir / f"{barrier}.fifo", os.O_RDWR | os.O_NONBLOCK)
+
+    def _close_gate(self, name: str) -> None:
+        fd = self._gates.pop(name, None)
+        if fd is not None:
+            os.close(fd)
+
+    def _pop_trace(self, deadline: float) -> float:
+        with self._cond:
+            self._cond.wait_for(lambda: self._traces, timeout=max(0.0, deadline - time.monotonic()))
+            return self._traces.popleft() if self._traces else float("nan")
+
+    def _read_image(self, path: Path) -> np.ndarray:
+        image = cv2.imread(str(path), cv2.IMREAD_COLOR)
+        if path.exists():
+            path.unlink()
+        if image is None:
+            raise RenderError(f"unreadable output image {path.name}")
+        if image.shape != (self.model.height, self.model.width, 3):
+            raise RenderError(f"output image is {image.shape[1]}x{image.shape[0]}, "
+                              f"expected {self.model.width}x{self.model.height}")
+        return np.ascontiguousarray(image[:, :, ::-1])
+
+    def stop(self) -> None:
+        """Stop the POV-Ray process (a later render starts a new one)."""
+        proc, self._proc = self._proc, None
+        if proc is not None and proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        for name in list(self._gates):
+            self._close_gate(name)
+
+    def close(self) -> None:
+        """Stop POV-Ray and remove the private directory."""
+        self.stop()
+        shutil.rmtree(self._dir, ignore_errors=True)
+
+    def __enter__(self) -> Renderer:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def render_with_retry(renderer: Renderer, R_world_base: np.ndarray, p_world_base: np.ndarray) -> tuple[np.ndarray, int]:
+    """Render once, retry once on RenderError; returns (image, failed attempts)."""
+    try:
+        return renderer.render(R_world_base, p_world_base), 0
+    except RenderError:
+        return renderer.render(R_world_base, p_world_base), 1
