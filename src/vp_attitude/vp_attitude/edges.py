@@ -57,44 +57,69 @@ def to_gray(image: np.ndarray) -> np.ndarray:
 
 
 def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> EdgePixels:
-    """Canny edges inside the image circle, in components, lifted to the sphere."""
+    """Canny edges inside the image circle, split at junctions, in components, lifted to the sphere."""
     if params.blur_kernel > 1:
         k = params.blur_kernel | 1
         gray = cv2.GaussianBlur(gray, (k, k), 0)
     edges = cv2.Canny(gray, params.canny_low, params.canny_high, L2gradient=True)
     edges = cv2.bitwise_and(edges, rim_mask(model, params.rim_margin_px))
+    found = cv2.findNonZero(edges)
+    uv = np.zeros((0, 2), np.int32) if found is None else found.reshape(-1, 2)
+    flat = uv[:, 1] * model.width + uv[:, 0]
+    gx = cv2.Sobel(gray, cv2.CV_32F, 1, 0, ksize=3).reshape(-1)[flat]
+    gy = cv2.Sobel(gray, cv2.CV_32F, 0, 1, ksize=3).reshape(-1)[flat]
+    junction = _junctions(uv, gx, gy, model, params.junction_angle_deg)
+    edges.reshape(-1)[flat[junction]] = 0
+    uv, gx, gy = uv[~junction], gx[~junction], gy[~junction]
+
     _, labels, stats, _ = cv2.connectedComponentsWithStats(edges, connectivity=8, ltype=cv2.CV_32S)
     keep = stats[:, cv2.CC_STAT_AREA] >= params.min_component_pixels
     keep[0] = False
-    new_id = np.cumsum(keep) - 1
-    found = cv2.findNonZero(edges)
-    uv = np.zeros((0, 2), np.int32) if found is None else found.reshape(-1, 2)
     lab = labels[uv[:, 1], uv[:, 0]]
     sel = keep[lab]
-    uv, lab = uv[sel], lab[sel]
-    order = np.argsort(lab, kind="stable")
-    uv, component = uv[order], new_id[lab[order]]
-    us, vs = uv[:, 0], uv[:, 1]
+    order = np.argsort(lab[sel], kind="stable")
+    uv, gx, gy = uv[sel][order], gx[sel][order], gy[sel][order]
+    component = (np.cumsum(keep) - 1)[lab[sel][order]]
     starts = np.concatenate([[0], np.cumsum(stats[keep, cv2.CC_STAT_AREA])]).astype(np.int64)
 
+    us, vs = uv[:, 0], uv[:, 1]
     rays = _ray_table(model).reshape(-1, 3)[vs * model.width + us].astype(np.float64)
-    pixel_normals = _gradient_normals(gray, us, vs, rays, model)
     return EdgePixels(
         pixels=uv,
         rays=rays,
-        pixel_normals=pixel_normals,
+        pixel_normals=_gradient_normals(us, vs, gx, gy, rays, model),
         component=component.astype(np.int64),
         starts=starts,
     )
 
 
+def _junctions(uv: np.ndarray, gx: np.ndarray, gy: np.ndarray, model: FisheyeModel, angle_deg: float) -> np.ndarray:
+    """Edge pixels with an 8-neighbour whose edge orientation differs by more than angle_deg.
+
+    Removing them cuts crossings (tile corners, T-junctions) so each component follows one line.
+    Orientations are compared as doubled angles (modulo 180 deg): cos 2a = gx^2 - gy^2, sin 2a = 2 gx gy
+    for the unit gradient; a missing neighbour stands for the pixel itself.
+    """
+    n = len(uv)
+    norm2 = gx * gx + gy * gy
+    safe = np.where(norm2 > 0.0, norm2, 1.0)
+    c2, s2 = (gx * gx - gy * gy) / safe, 2.0 * gx * gy / safe
+    stride = model.width + 2
+    index = np.full((model.height + 2) * stride, -1, np.int32)
+    base = (uv[:, 1] + 1) * stride + uv[:, 0] + 1
+    own = np.arange(n, dtype=np.int32)
+    index[base] = own
+    offsets = np.array([dv * stride + du for dv in (-1, 0, 1) for du in (-1, 0, 1) if du or dv], np.int32)
+    nb = index[base[:, None] + offsets[None, :]]
+    nb = np.where(nb >= 0, nb, own[:, None])
+    agree = c2[:, None] * c2[nb] + s2[:, None] * s2[nb]
+    return (agree.min(axis=1) < np.cos(np.radians(2.0 * angle_deg))) | (norm2 == 0.0)
+
+
 def _gradient_normals(
-    gray: np.ndarray, us: np.ndarray, vs: np.ndarray, rays: np.ndarray, model: FisheyeModel
+    us: np.ndarray, vs: np.ndarray, gx: np.ndarray, gy: np.ndarray, rays: np.ndarray, model: FisheyeModel
 ) -> np.ndarray:
     """Normal of the great circle through each ray along the edge's image tangent (Sobel gradient)."""
-    flat = vs * gray.shape[1] + us
-    gx = cv2.Sobel(gray, cv2.CV_32F, 1, 0, ksize=3).reshape(-1)[flat]
-    gy = cv2.Sobel(gray, cv2.CV_32F, 0, 1, ksize=3).reshape(-1)[flat]
     norm = np.hypot(gx, gy)
     norm[norm == 0.0] = 1.0
     ahead = model.lift(np.column_stack([us - gy / norm, vs + gx / norm]))

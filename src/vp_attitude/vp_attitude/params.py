@@ -50,6 +50,7 @@ class VpParams:
     canny_low: float
     canny_high: float
     rim_margin_px: float
+    junction_angle_deg: float
     min_component_pixels: int
     plane_hypotheses: int
     plane_score_points: int
