@@ -117,6 +117,7 @@ class Renderer:
         self._cond = threading.Condition()
         self._frame = 0
         self._gates: dict[str, int] = {}
+        self._start()
 
     def _frame_sdl(self) -> str:
         done = '#if (frame_number > 1) #if (file_exists("done.fifo")) #end #end\n'
@@ -154,8 +155,8 @@ class Renderer:
                     self._cond.notify_all()
 
     def _reason(self, what: str) -> str:
-        errors = [line for line in self._log if "rror" in line]
-        return f"{what}: {errors[-1]}" if errors else what
+        errors = [line.strip() for line in self._log if "rror" in line]
+        return f"{what}: {' '.join(errors[:2])}" if errors else what
 
     def render(self, R_world_base: np.ndarray, p_world_base: np.ndarray) -> np.ndarray:
         """Render base_link at (R_world_base, p_world_base); RenderError on any failure

@@ -1,0 +1,63 @@
+"""Vision-instant selection and per-frame bookkeeping for render_node (no ROS)."""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from .renderer import RenderError, Renderer, render_with_retry
+
+
+def period_ns(period_s: float) -> int:
+    """Vision period in integer nanoseconds."""
+    return round(period_s * 1e9)
+
+
+def is_vision_instant(stamp_ns: int, period: int) -> bool:
+    """t_k = k * period exactly (integer ns)."""
+    return stamp_ns % period == 0
+
+
+@dataclass
+class FrameResult:
+    """One vision instant: the image (None on failure) and the diagnostics values."""
+
+    stamp_ns: int
+    image: np.ndarray | None
+    render_wall_s: float
+    trace_s: float
+    error: str | None
+
+
+class FrameRenderer:
+    """Renders each vision instant once, retrying a failed render once; counts frames
+    rendered, frames that failed after the retry (render_failures) and retries."""
+
+    def __init__(self, renderer: Renderer, period_s: float) -> None:
+        self.renderer = renderer
+        self.period = period_ns(period_s)
+        self.frames_rendered = 0
+        self.render_failures = 0
+        self.render_retries = 0
+        self._last_stamp: int | None = None
+
+    def wants(self, stamp_ns: int) -> bool:
+        """A vision instant not rendered yet."""
+        return is_vision_instant(stamp_ns, self.period) and stamp_ns != self._last_stamp
+
+    def render(self, stamp_ns: int, position_xyz, quaternion_xyzw) -> FrameResult:
+        """Render base_link at the pose (world) of ``stamp_ns``."""
+        self._last_stamp = stamp_ns
+        R_world_base = Rotation.from_quat(quaternion_xyzw).as_matrix()
+        start = time.monotonic()
+        try:
+            image, failed = render_with_retry(self.renderer, R_world_base, np.asarray(position_xyz, dtype=float))
+        except RenderError as exc:
+            self.render_retries += 1
+            self.render_failures += 1
+            return FrameResult(stamp_ns, None, time.monotonic() - start, float("nan"), str(exc))
+        self.render_retries += failed
+        self.frames_rendered += 1
+        return FrameResult(stamp_ns, image, time.monotonic() - start, self.renderer.last_trace_s, None)

@@ -1,0 +1,40 @@
+"""A stand-in for POV-Ray in fault tests: speaks Renderer's FIFO protocol but
+writes a corrupt image (mode ``corrupt``), a wrong-size image (``wrong_size``),
+or never reaches a barrier (``hang``). Mode from FAKE_POVRAY_MODE."""
+import os
+import sys
+import time
+
+import cv2
+import numpy as np
+
+
+def _barrier(name: str) -> None:
+    with open(name, "rb"):
+        pass
+
+
+def main() -> None:
+    mode = os.environ.get("FAKE_POVRAY_MODE", "corrupt")
+    if mode == "hang":
+        time.sleep(60)
+        return
+    frame = 1
+    while True:
+        if frame > 1:
+            _barrier("done.fifo")
+        _barrier("go.fifo")
+        _barrier("ack.fifo")
+        path = f"frame{frame:08d}.png"
+        if mode == "wrong_size":
+            cv2.imwrite(path, np.zeros((10, 12, 3), np.uint8))
+        else:
+            with open(path, "wb") as f:
+                f.write(b"\x89PNG\r\n\x1a\nnot really a png")
+        print("  Trace Time:       0 hours  0 minutes  0 seconds (0.001 seconds)", flush=True)
+        frame += 1
+
+
+if __name__ == "__main__":
+    sys.argv[0] = "fake_povray"
+    main()
