@@ -2,11 +2,22 @@
 writes a corrupt image (mode ``corrupt``), a wrong-size image (``wrong_size``),
 or never reaches a barrier (``hang``). Mode from FAKE_POVRAY_MODE."""
 import os
+import stat
 import sys
 import time
+from pathlib import Path
 
 import cv2
 import numpy as np
+
+
+def fake_povray(tmp_path: Path, mode: str, monkeypatch) -> str:
+    """An executable wrapper running this script in ``mode`` (for Renderer's ``povray``)."""
+    script = tmp_path / "povray_fake"
+    script.write_text(f'#!/bin/sh\nexec "{sys.executable}" "{Path(__file__).resolve()}" "$@"\n')
+    script.chmod(script.stat().st_mode | stat.S_IEXEC)
+    monkeypatch.setenv("FAKE_POVRAY_MODE", mode)
+    return str(script)
 
 
 def _barrier(name: str) -> None:
@@ -36,5 +47,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    sys.argv[0] = "fake_povray"
     main()

@@ -1,9 +1,6 @@
 """Renderer: the corridor looks like the scene; faults (missing, timeout, corrupt, wrong size)."""
 import math
 import shutil
-import stat
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,17 +9,9 @@ from fisheye_render.camera import FisheyeModel
 from fisheye_render.frames import FrameRenderer
 from fisheye_render.renderer import PovrayMissing, RenderError, Renderer, render_with_retry
 from fisheye_render.scene import load_scene
+from fake_povray import fake_povray
 
 HAVE_POVRAY = shutil.which("povray") is not None
-FAKE = Path(__file__).with_name("fake_povray.py")
-
-
-def fake_povray(tmp_path: Path, mode: str, monkeypatch) -> str:
-    script = tmp_path / "povray_fake"
-    script.write_text(f'#!/bin/sh\nexec "{sys.executable}" "{FAKE}" "$@"\n')
-    script.chmod(script.stat().st_mode | stat.S_IEXEC)
-    monkeypatch.setenv("FAKE_POVRAY_MODE", mode)
-    return str(script)
 
 
 def _mean_rgb(image: np.ndarray, model: FisheyeModel, ray: np.ndarray, half: int = 3) -> np.ndarray:
