@@ -96,7 +96,7 @@ def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path) -> list[Chil
         ("vp_attitude_node", "vp_attitude", sim),
         ("render_node", "fisheye_render", [*sim, "-p", f"scene:={args.scene}", "-p", f"period:={args.vision_period}",
                                            "-p", f"width:={width}", "-p", f"height:={height}"]),
-        ("dynamics_node", "quad_dynamics", ["-p", f"scene:={args.scene}", "-p", f"vision_period:={args.vision_period}",
+        ("dynamics_node", "quad_dynamics", ["-p", f"scene:={args.scene}", "-p", f"vision_period_s:={args.vision_period}",
                                             "-p", f"seed:={args.seed}"]),
     ]
     children = []

@@ -82,6 +82,10 @@ class CorridorPlanner:
         """The advance axis in the corridor frame: x first, then ±y after the turn."""
         if self.phase is Phase.FIRST_CORRIDOR or self.params.turn is None:
             return np.array([1.0, 0.0, 0.0])
+        return self.corridor_axis_after_turn()
+
+    def corridor_axis_after_turn(self) -> np.ndarray:
+        """+y for a left turn, -y for a right one (corridor frame)."""
         return np.array([0.0, 1.0 if self.params.turn == "left" else -1.0, 0.0])
 
     def advance_setpoint(
@@ -114,7 +118,8 @@ class CorridorPlanner:
 
         if self.phase is Phase.FIRST_CORRIDOR and range_front < self.params.turn_distance_m:
             self._take_turn(position, range_front)
-        elif self.phase is Phase.LAST_CORRIDOR and self.stop_armed and range_front < self.params.stop_distance_m:
+            return self._current()
+        if self.phase is Phase.LAST_CORRIDOR and self.stop_armed and range_front < self.params.stop_distance_m:
             self.phase = Phase.COMPLETE
             self.setpoint = np.array([position[0], position[1], self.params.altitude_m])
             return self._current()
@@ -128,11 +133,14 @@ class CorridorPlanner:
         return self._current()
 
     def _take_turn(self, position: np.ndarray, range_front: float) -> None:
-        """Put the setpoint on the next corridor's centre line and switch axis (seed §5.3)."""
+        """Put the setpoint on the next corridor's centre line, turn the yaw by 90 deg and switch axis
+        (seed §5.3); the advance along the new axis starts at the next update, so the corner is not cut."""
         forward = advance_step(self.R_world_corridor, np.array([1.0, 0.0, 0.0]), 1.0)
         forward /= np.linalg.norm(forward)
         along = float(forward @ (position - self.setpoint)) + range_front - self.params.turn_offset_m
         self.setpoint = self.setpoint + along * forward
+        turned = self.R_world_corridor @ self.corridor_axis_after_turn()
+        self.yaw = float(np.arctan2(turned[1], turned[0]))
         self.turn_position = np.asarray(position, dtype=float).copy()
         self.phase = Phase.LAST_CORRIDOR
         self.stop_armed = False

@@ -78,12 +78,13 @@ def test_turn_puts_the_setpoint_on_the_next_centre_line_and_switches_axis(turn, 
     # Vehicle at x = 37.8, 2.2 m from the end wall at x = 40: the next centre line is x = 38.8.
     sp = planner.advance_setpoint(np.array([37.8, 0.0, 1.5]), R_wb, R_BASE_CAM, vision, 2.2)
     assert planner.phase is Phase.LAST_CORRIDOR
-    np.testing.assert_allclose(sp.position, [38.8, sign * 1.0, 1.5], atol=1e-9)
+    np.testing.assert_allclose(sp.position, [38.8, 0.0, 1.5], atol=1e-9)
     assert np.degrees(sp.yaw) == pytest.approx(sign * 90.0)
-    # Still facing the old end wall: the stop is not armed yet.
+    np.testing.assert_allclose(planner.turn_position, [37.8, 0.0, 1.5])
+    # Still facing the old end wall: the stop is not armed yet; the advance follows the new axis.
     sp = planner.advance_setpoint(np.array([38.5, 0.3, 1.5]), R_wb, R_BASE_CAM, vision, 1.5)
     assert planner.phase is Phase.LAST_CORRIDOR
-    np.testing.assert_allclose(sp.position, [38.8, sign * 2.0, 1.5], atol=1e-9)
+    np.testing.assert_allclose(sp.position, [38.8, sign * 1.0, 1.5], atol=1e-9)
 
 
 def test_stop_at_the_end_of_the_last_corridor_holds_position():
