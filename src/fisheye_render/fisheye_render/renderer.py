@@ -2,23 +2,27 @@
 
 POV-Ray's front end costs ~0.65 s of idle start-up per process, so one
 process runs in animation mode across frames in a private temporary
-directory. Each frame's SDL passes two barriers, each a ``file_exists()``
-on a FIFO: opening a FIFO for reading sleeps in open(2) until a writer
-comes, so POV-Ray waits without busy work. ``done.fifo`` (first in the SDL,
-from the second frame on) tells us the previous image is on disk; then the
-scene geometry is parsed while we wait for the next pose; ``go.fifo`` waits
-for the pose, written to ``pose.inc`` before it; ``ack.fifo`` says the pose
-was read. POV-Ray opens a FIFO more than once per ``file_exists`` (front end
-and parser), so a barrier is released by a "gate": we hold the FIFO open
-read-write until POV-Ray reaches the next barrier, which it cannot pass
-before we open that one's gate (go -> ack -> done -> go ...).
+directory. Each frame's SDL parses the scene geometry (right after the
+previous image is written, while we wait for the next pose), then passes
+two barriers, each a ``file_exists()`` on a FIFO: opening a FIFO for reading
+sleeps in open(2) until a writer comes, so POV-Ray waits without busy work.
+``go.fifo`` waits for the pose, written to ``pose.inc`` before it;
+``ack.fifo`` says the pose was read. POV-Ray opens a FIFO more than once per
+``file_exists`` (front end and parser), so a barrier is released by a
+"gate": we hold the FIFO open read-write until POV-Ray reaches the other
+barrier, which it cannot pass before we open that one's gate. The image is
+taken the moment POV-Ray closes it (inotify IN_CLOSE_WRITE), not when its
+front end gets round to the next frame (~0.17 s later).
 """
 from __future__ import annotations
 
 import collections
+import ctypes
 import os
 import re
+import select
 import shutil
+import struct
 import subprocess
 import tempfile
 import threading
@@ -36,6 +40,45 @@ from .sdl import camera_sdl, lights_sdl, scene_sdl
 POVRAY_PACKAGE = "povray"
 _TRACE_RE = re.compile(r"Trace Time:.*\(([0-9.]+) seconds\)")
 _LAST_FRAME = 99999999
+
+
+_IN_CLOSE_WRITE = 0x00000008
+_INOTIFY_EVENT = struct.Struct("iIII")
+
+
+class _CloseWatch:
+    """Names of files closed after writing in one directory (inotify, no polling)."""
+
+    def __init__(self, directory: Path) -> None:
+        libc = ctypes.CDLL(None, use_errno=True)
+        self.fd = libc.inotify_init1(os.O_NONBLOCK | os.O_CLOEXEC)
+        if self.fd < 0 or libc.inotify_add_watch(self.fd, str(directory).encode(), _IN_CLOSE_WRITE) < 0:
+            raise OSError(ctypes.get_errno(), "inotify failed")
+        self.closed: set[str] = set()
+
+    def wait(self, name: str, deadline: float, proc: subprocess.Popen) -> None:
+        """Block until ``name`` was closed after writing; RenderError on timeout or exit."""
+        while name not in self.closed:
+            if proc.poll() is not None:
+                raise RenderError(f"POV-Ray exited with code {proc.returncode}")
+            remaining = deadline - time.monotonic()
+            if remaining <= 0.0:
+                raise RenderError("timed out")
+            if select.select([self.fd], [], [], min(0.05, remaining))[0]:
+                self._drain()
+        self.closed.discard(name)
+
+    def _drain(self) -> None:
+        data = os.read(self.fd, 65536)
+        offset = 0
+        while offset < len(data):
+            _, _, _, length = _INOTIFY_EVENT.unpack_from(data, offset)
+            start = offset + _INOTIFY_EVENT.size
+            self.closed.add(data[start:start + length].rstrip(b"\0").decode())
+            offset = start + length
+
+    def close(self) -> None:
+        os.close(self.fd)
 
 
 class RenderError(RuntimeError):
@@ -93,7 +136,8 @@ class Renderer:
     """Render fisheye frames of ``scene`` with ``model`` through one POV-Ray process.
 
     ``render(R_world_base, p_world_base)`` returns the (H, W, 3) uint8 RGB image;
-    ``last_trace_s`` is POV-Ray's own trace time of that frame. Not thread-safe.
+    ``last_trace_s`` is POV-Ray's own trace time of that frame (NaN if it never
+    printed one). Not thread-safe.
     """
 
     def __init__(
@@ -108,24 +152,23 @@ class Renderer:
             raise ValueError("the fisheye image circle is inscribed in the height: width must be >= height")
         self.scene, self.model, self.quality, self.timeout_s = scene, model, quality, timeout_s
         self.executable = find_povray(povray)
-        self.last_trace_s = float("nan")
         self._dir = Path(tempfile.mkdtemp(prefix="fisheye_render_"))
         (self._dir / "scene.pov").write_text(self._frame_sdl())
+        self._watch = _CloseWatch(self._dir)
         self._proc: subprocess.Popen | None = None
         self._log: collections.deque[str] = collections.deque(maxlen=40)
-        self._traces: collections.deque[float] = collections.deque()
+        self._traces: list[float] = []
         self._cond = threading.Condition()
         self._frame = 0
         self._gates: dict[str, int] = {}
         self._start()
 
     def _frame_sdl(self) -> str:
-        done = '#if (frame_number > 1) #if (file_exists("done.fifo")) #end #end\n'
         go = '#if (file_exists("go.fifo")) #end\n#include "pose.inc"\n#if (file_exists("ack.fifo")) #end\n'
-        return "#version 3.7;\n" + done + scene_sdl(self.scene) + go + lights_sdl()
+        return scene_sdl(self.scene) + go + lights_sdl()
 
     def _start(self) -> None:
-        for name in ("go.fifo", "ack.fifo", "done.fifo"):
+        for name in ("go.fifo", "ack.fifo"):
             fifo = self._dir / name
             if fifo.exists():
                 fifo.unlink()
@@ -141,8 +184,9 @@ class Renderer:
             args, cwd=self._dir, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
             text=True, errors="replace",
         )
-        self._traces.clear()
+        self._traces = []
         self._frame = 0
+        self._watch.closed.clear()
         threading.Thread(target=self._read_output, args=(self._proc,), daemon=True).start()
 
     def _read_output(self, proc: subprocess.Popen) -> None:
@@ -167,12 +211,12 @@ class Renderer:
         deadline = time.monotonic() + self.timeout_s
         try:
             (self._dir / "pose.inc").write_text(camera_sdl(self.model, R_world_base, p_world_base))
-            self._pass("go", "done", deadline, proc)
+            self._pass("go", "ack", deadline, proc)
             self._pass("ack", "go", deadline, proc)
             self._frame += 1
-            self._pass("done", "ack", deadline, proc)
-            self.last_trace_s = self._pop_trace(deadline)
-            return self._read_image(self._dir / f"frame{self._frame:0{len(str(_LAST_FRAME))}d}.png")
+            name = f"frame{self._frame:0{len(str(_LAST_FRAME))}d}.png"
+            self._watch.wait(name, deadline, proc)
+            return self._read_image(self._dir / name)
         except RenderError as exc:
             self.stop()
             raise RenderError(self._reason(str(exc))) from None
@@ -188,10 +232,12 @@ class Renderer:
         if fd is not None:
             os.close(fd)
 
-    def _pop_trace(self, deadline: float) -> float:
+    @property
+    def last_trace_s(self) -> float:
+        """POV-Ray's trace time of the last frame (waits up to 1 s for its statistics)."""
         with self._cond:
-            self._cond.wait_for(lambda: self._traces, timeout=max(0.0, deadline - time.monotonic()))
-            return self._traces.popleft() if self._traces else float("nan")
+            self._cond.wait_for(lambda: len(self._traces) >= self._frame, timeout=1.0)
+            return self._traces[self._frame - 1] if 0 < self._frame <= len(self._traces) else float("nan")
 
     def _read_image(self, path: Path) -> np.ndarray:
         image = cv2.imread(str(path), cv2.IMREAD_COLOR)
@@ -216,6 +262,7 @@ class Renderer:
     def close(self) -> None:
         """Stop POV-Ray and remove the private directory."""
         self.stop()
+        self._watch.close()
         shutil.rmtree(self._dir, ignore_errors=True)
 
     def __enter__(self) -> Renderer:

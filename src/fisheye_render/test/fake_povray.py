@@ -32,8 +32,6 @@ def main() -> None:
         return
     frame = 1
     while True:
-        if frame > 1:
-            _barrier("done.fifo")
         _barrier("go.fifo")
         _barrier("ack.fifo")
         path = f"frame{frame:08d}.png"
