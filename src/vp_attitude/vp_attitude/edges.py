@@ -61,26 +61,29 @@ def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> Edg
     if params.blur_kernel > 1:
         k = params.blur_kernel | 1
         gray = cv2.GaussianBlur(gray, (k, k), 0)
-    edges = cv2.Canny(gray, params.canny_low, params.canny_high, L2gradient=True)
+    dx = cv2.Sobel(gray, cv2.CV_16S, 1, 0, ksize=3)
+    dy = cv2.Sobel(gray, cv2.CV_16S, 0, 1, ksize=3)
+    edges = cv2.Canny(dx, dy, params.canny_low, params.canny_high, L2gradient=True)
     edges = cv2.bitwise_and(edges, rim_mask(model, params.rim_margin_px))
     found = cv2.findNonZero(edges)
     uv = np.zeros((0, 2), np.int32) if found is None else found.reshape(-1, 2)
     flat = uv[:, 1] * model.width + uv[:, 0]
-    gx = cv2.Sobel(gray, cv2.CV_32F, 1, 0, ksize=3).reshape(-1)[flat]
-    gy = cv2.Sobel(gray, cv2.CV_32F, 0, 1, ksize=3).reshape(-1)[flat]
+    gx = dx.reshape(-1)[flat].astype(np.float32)
+    gy = dy.reshape(-1)[flat].astype(np.float32)
     junction = _junctions(uv, gx, gy, model, params.junction_angle_deg)
     edges.reshape(-1)[flat[junction]] = 0
-    uv, gx, gy = uv[~junction], gx[~junction], gy[~junction]
+    uv, flat, gx, gy = uv[~junction], flat[~junction], gx[~junction], gy[~junction]
 
-    _, labels, stats, _ = cv2.connectedComponentsWithStats(edges, connectivity=8, ltype=cv2.CV_32S)
-    keep = stats[:, cv2.CC_STAT_AREA] >= params.min_component_pixels
+    _, labels = cv2.connectedComponents(edges, connectivity=8, ltype=cv2.CV_32S)
+    lab = labels.reshape(-1)[flat]
+    area = np.bincount(lab, minlength=1)
+    keep = area >= params.min_component_pixels
     keep[0] = False
-    lab = labels[uv[:, 1], uv[:, 0]]
     sel = keep[lab]
     order = np.argsort(lab[sel], kind="stable")
     uv, gx, gy = uv[sel][order], gx[sel][order], gy[sel][order]
     component = (np.cumsum(keep) - 1)[lab[sel][order]]
-    starts = np.concatenate([[0], np.cumsum(stats[keep, cv2.CC_STAT_AREA])]).astype(np.int64)
+    starts = np.concatenate([[0], np.cumsum(area[keep])]).astype(np.int64)
 
     us, vs = uv[:, 0], uv[:, 1]
     rays = _ray_table(model).reshape(-1, 3)[vs * model.width + us].astype(np.float64)
@@ -98,7 +101,7 @@ def _junctions(uv: np.ndarray, gx: np.ndarray, gy: np.ndarray, model: FisheyeMod
 
     Removing them cuts crossings (tile corners, T-junctions) so each component follows one line.
     Orientations are compared as doubled angles (modulo 180 deg): cos 2a = gx^2 - gy^2, sin 2a = 2 gx gy
-    for the unit gradient; a missing neighbour stands for the pixel itself.
+    for the unit gradient. Each neighbour pair is checked once (4 forward offsets) and marks both.
     """
     n = len(uv)
     norm2 = gx * gx + gy * gy
@@ -107,13 +110,17 @@ def _junctions(uv: np.ndarray, gx: np.ndarray, gy: np.ndarray, model: FisheyeMod
     stride = model.width + 2
     index = np.full((model.height + 2) * stride, -1, np.int32)
     base = (uv[:, 1] + 1) * stride + uv[:, 0] + 1
-    own = np.arange(n, dtype=np.int32)
-    index[base] = own
-    offsets = np.array([dv * stride + du for dv in (-1, 0, 1) for du in (-1, 0, 1) if du or dv], np.int32)
-    nb = index[base[:, None] + offsets[None, :]]
-    nb = np.where(nb >= 0, nb, own[:, None])
-    agree = c2[:, None] * c2[nb] + s2[:, None] * s2[nb]
-    return (agree.min(axis=1) < np.cos(np.radians(2.0 * angle_deg))) | (norm2 == 0.0)
+    index[base] = np.arange(n, dtype=np.int32)
+    limit = np.float32(np.cos(np.radians(2.0 * angle_deg)))
+    junction = norm2 == 0.0
+    for offset in (1, stride - 1, stride, stride + 1):
+        nb = index[base + offset]
+        i = np.flatnonzero(nb >= 0)
+        j = nb[i]
+        bad = c2[i] * c2[j] + s2[i] * s2[j] < limit
+        junction[i[bad]] = True
+        junction[j[bad]] = True
+    return junction
 
 
 def _gradient_normals(
