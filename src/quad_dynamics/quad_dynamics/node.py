@@ -145,7 +145,8 @@ class DynamicsNode(Node):
                 self.running = True
                 self._wall0 = now
                 self.publish_state()
-                self.at_vision_instant()
+                if not self.check_crash():
+                    self.at_vision_instant()
             return
         deadline = now + self.p["wall_budget_s"]
         for _ in range(self.p["max_periods_per_callback"]):
