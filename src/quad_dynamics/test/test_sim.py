@@ -1,4 +1,5 @@
 """Closed loop: hover, yaw, translation, noise determinism, crash checks, step-response targets."""
+import json
 import math
 from dataclasses import replace
 
@@ -8,7 +9,7 @@ import pytest
 from quad_dynamics.model import ROTOR_SIGNS
 from quad_dynamics.params import NoiseParams, load_gains, load_vehicle
 from quad_dynamics.sim import QuadrotorSim
-from quad_dynamics.step_response import SEED_TABLE, simulate_step, step_metrics
+from quad_dynamics.step_response import SEED_TABLE, main, simulate_step, step_metrics
 
 V = load_vehicle()
 NOISE = NoiseParams(position=0.005, attitude=0.002, velocity=0.01, rate=0.005)
@@ -135,3 +136,17 @@ def test_step_metrics_on_a_known_curve():
     assert m["overshoot_pct"] == 0.0
     assert m["rise_time_s"] == pytest.approx(math.log(9), abs=2e-3)
     assert m["settling_time_s"] == pytest.approx(math.log(50), abs=2e-3)
+
+
+def test_step_response_cli_writes_json_and_plot(tmp_path, capsys):
+    out, png = tmp_path / "sr.json", tmp_path / "sr.png"
+    assert main(["--json", str(out), "--plot", str(png), "--duration", "4"]) == 0
+    data = json.loads(out.read_text())
+    assert set(data) == {"original", "improved"}
+    for name in data:
+        assert set(data[name]) == {"x", "y", "z", "yaw"}
+        for m in data[name].values():
+            assert set(m) == {"overshoot_pct", "rise_time_s", "settling_time_s", "peak_rotor_speed"}
+    assert data["original"]["z"]["overshoot_pct"] == pytest.approx(18.37, abs=0.1)
+    assert png.stat().st_size > 10_000
+    assert "| z | original | 18.37 (18.36)" in capsys.readouterr().out
