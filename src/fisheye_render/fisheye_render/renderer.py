@@ -173,12 +173,12 @@ class Renderer:
             if fifo.exists():
                 fifo.unlink()
             os.mkfifo(fifo)
-        for old in self._dir.glob("frame*.png"):
+        for old in self._dir.glob("frame*.ppm"):
             old.unlink()
         args = [
             self.executable, "-D",
-            f"+W{self.model.width}", f"+H{self.model.height}", "+FN8",
-            "+KFI1", f"+KFF{_LAST_FRAME}", "+Oframe.png", *self.quality.flags(), "scene.pov",
+            f"+W{self.model.width}", f"+H{self.model.height}", "+FP",
+            "+KFI1", f"+KFF{_LAST_FRAME}", "+Oframe.ppm", *self.quality.flags(), "scene.pov",
         ]
         self._proc = subprocess.Popen(
             args, cwd=self._dir, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -214,7 +214,7 @@ class Renderer:
             self._pass("go", "ack", deadline, proc)
             self._pass("ack", "go", deadline, proc)
             self._frame += 1
-            name = f"frame{self._frame:0{len(str(_LAST_FRAME))}d}.png"
+            name = f"frame{self._frame:0{len(str(_LAST_FRAME))}d}.ppm"
             self._watch.wait(name, deadline, proc)
             return self._read_image(self._dir / name)
         except RenderError as exc:

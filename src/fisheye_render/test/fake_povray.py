@@ -34,12 +34,12 @@ def main() -> None:
     while True:
         _barrier("go.fifo")
         _barrier("ack.fifo")
-        path = f"frame{frame:08d}.png"
+        path = f"frame{frame:08d}.ppm"
         if mode == "wrong_size":
             cv2.imwrite(path, np.zeros((10, 12, 3), np.uint8))
         else:
             with open(path, "wb") as f:
-                f.write(b"\x89PNG\r\n\x1a\nnot really a png")
+                f.write(b"P6\n640 480\n255\nnot really an image")
         print("  Trace Time:       0 hours  0 minutes  0 seconds (0.001 seconds)", flush=True)
         frame += 1
 
