@@ -38,9 +38,10 @@ def setpoint_msg(t_ns, x, y, z, yaw=0.0, frame="world", quat=None) -> PoseStampe
 class FakePlanner(Node):
     """Answers every vision instant seen on /ground_truth/odom with a /setpoint stamped t_k."""
 
-    def __init__(self, context, target=(1.0, 0.0, 1.5, 0.0), withhold=()):
+    def __init__(self, context, target=(1.0, 0.0, 1.5, 0.0), withhold=(), advance=0.0):
         super().__init__("fake_planner", context=context)
         self.target = target
+        self.advance = advance  # x of the target grows by this at every instant, m
         self.withhold = set(withhold)  # instants (ns) not answered until release()
         self.pending: list[int] = []
         self.odom: list[Odometry] = []
@@ -57,6 +58,8 @@ class FakePlanner(Node):
         self.odom.append(msg)
         t = stamp_ns(msg.header.stamp)
         if t % VISION_NS == 0:
+            x, y, z, yaw = self.target
+            self.target = (x + self.advance, y, z, yaw)
             if t in self.withhold:
                 self.pending.append(t)
             else:
@@ -228,3 +231,29 @@ def test_executable_exits_1_on_crash():
         capture_output=True, text=True, timeout=60)
     assert proc.returncode == 1
     assert "CRASH: floor contact" in proc.stderr + proc.stdout
+
+
+def test_lockstep_run_with_noise_is_reproducible():
+    def run() -> list[tuple]:
+        ctx = rclpy.Context()
+        rclpy.init(context=ctx)
+        ex = SingleThreadedExecutor(context=ctx)
+        planner = FakePlanner(ctx, target=(1.0, 0.3, 1.7, 0.2), advance=0.3)
+        node = dynamics(ctx, seed=4, noise_position_m=0.005, noise_attitude_rad=0.002,
+                        noise_velocity_mps=0.01, noise_rate_radps=0.005)
+        for n in (planner, node):
+            ex.add_node(n)
+        try:
+            assert spin_until(ex, lambda: gt_time(planner) >= 1_500_000_000)
+            assert planner.odom[150].pose.pose.position.x > 2.0  # it followed the advancing target
+            return [(stamp_ns(m.header.stamp), m.pose.pose.position.x, m.pose.pose.position.y,
+                     m.pose.pose.position.z, m.pose.pose.orientation.z) for m in planner.odom[:151]]
+        finally:
+            for n in (planner, node):
+                ex.remove_node(n)
+                n.destroy_node()
+            ex.shutdown()
+            rclpy.shutdown(context=ctx)
+
+    a, b = run(), run()
+    assert len(a) == 151 and a == b
