@@ -239,7 +239,7 @@ def lights_sdl() -> str:
         "#declare I_light = 0;\n"
         "#while (I_light < N_lights)\n"
         f"  #if (vlength(Lights[I_light] - CamLoc) < {LIGHT_RADIUS})\n"
-        "    light_source { Lights[I_light] - <0, 0.08, 0> colour rgb 0.9 fade_distance 2.5 fade_power 2 }\n"
+        "    light_source { Lights[I_light] - <0, 0.08, 0> colour rgb 0.5 fade_distance 2.5 fade_power 2 }\n"
         "  #end\n"
         "  #declare I_light = I_light + 1;\n"
         "#end\n"
