@@ -1,0 +1,80 @@
+"""Every node in one process flies test_turn: progress, the turn, no crash, and a complete bag."""
+import time
+from collections import Counter
+
+import numpy as np
+import pytest
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rosbags.highlevel import AnyReader
+from rosbags.typesys import Stores, get_typestore
+
+from fisheye_render.node import RenderNode
+from quad_dynamics.node import DynamicsNode
+from setpoint_planner.bag import CONTRACT_TOPICS
+from setpoint_planner.node import PlannerNode
+from setpoint_planner.planner import Phase
+from setpoint_planner.recorder_node import RecorderNode, message_class
+from vp_attitude.node import VpAttitudeNode
+
+QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
+SIM = Parameter("use_sim_time", value=True)
+
+
+def params(**values):
+    return [Parameter(k, value=v) for k, v in values.items()]
+
+
+@pytest.fixture
+def flight(ros, tmp_path):
+    """Fly test_turn at 320x240 until the mission completes (or 120 s of wall time)."""
+    ctx, executor, nodes = ros
+    import rclpy
+
+    counter = rclpy.create_node("counter", context=ctx)
+    seen = Counter()
+    for topic, msgtype in CONTRACT_TOPICS.items():
+        counter.create_subscription(message_class(msgtype), topic, lambda _, t=topic: seen.update([t]), QOS, raw=True)
+    recorder = RecorderNode(context=ctx, parameter_overrides=[SIM, *params(bag_path=str(tmp_path / "run"))])
+    planner = PlannerNode(context=ctx, parameter_overrides=[SIM, *params(scene="test_turn")])
+    vision = VpAttitudeNode(context=ctx, parameter_overrides=[SIM])
+    render = RenderNode(context=ctx, parameter_overrides=[SIM, *params(scene="test_turn", width=320, height=240)])
+    dynamics = DynamicsNode(context=ctx, parameter_overrides=params(scene="test_turn", startup_settle_s=0.5))
+    for node in (counter, recorder, planner, vision, render, dynamics):
+        executor.add_node(node)
+        nodes.append(node)
+    deadline = time.monotonic() + 120
+    while planner.planner.phase is not Phase.COMPLETE and not dynamics.done and time.monotonic() < deadline:
+        executor.spin_once(timeout_sec=0.05)
+    end = time.monotonic() + 1.0
+    while time.monotonic() < end:
+        executor.spin_once(timeout_sec=0.05)
+    recorder.close()
+    return planner, dynamics, seen, tmp_path / "run"
+
+
+def test_flies_through_the_turn_and_records_everything(flight):
+    planner, dynamics, seen, bag = flight
+    assert not dynamics.crashed
+    assert planner.planner.phase is Phase.COMPLETE
+    assert planner.planner.turn_position is not None
+    x, y, _ = dynamics.sim.state[:3]
+    # test_turn: 8 m along x, then 6 m along +y; the stop comes 2.5 m before the end wall.
+    assert 6.0 < x < 7.6 and 2.8 < y < 4.2
+    c = planner.planner.counters
+    assert c.updates >= 9 and c.accepted >= c.updates - 2
+
+    with AnyReader([bag], default_typestore=get_typestore(Stores.ROS2_JAZZY)) as reader:
+        counts = {conn.topic: conn.msgcount for conn in reader.connections}
+        stamps = {conn.topic: [t for _, t, _ in reader.messages(connections=[conn])] for conn in reader.connections
+                  if conn.topic in ("/fisheye/image_raw", "/setpoint", "/vp_attitude/status")}
+    assert set(counts) == set(CONTRACT_TOPICS)
+    assert counts == {t: seen[t] for t in CONTRACT_TOPICS}
+    frames = counts["/fisheye/image_raw"]
+    assert frames == c.updates
+    assert counts["/fisheye/camera_info"] == frames == counts["/vp_attitude/status"] == counts["/setpoint"]
+    # Lockstep: images, vision answers and setpoints all at the vision instants 0, 1, 2, ... s.
+    expected = [k * 10**9 for k in range(frames)]
+    assert stamps["/fisheye/image_raw"] == stamps["/vp_attitude/status"] == stamps["/setpoint"] == expected
+    sim_s = (frames - 1)
+    assert counts["/ground_truth/odom"] == counts["/odom"] >= 100 * sim_s
