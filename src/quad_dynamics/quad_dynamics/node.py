@@ -94,7 +94,6 @@ class DynamicsNode(Node):
         self.finished = False
         self.running = False
         self.holding_ns: int | None = None
-        self._hold_since = 0.0
         self._created = time.monotonic()
         self._publisher_seen: float | None = None
         self._wall0 = 0.0
@@ -104,7 +103,11 @@ class DynamicsNode(Node):
         self.range_pub = self.create_publisher(Range, "/range/front", QOS)
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", QOS)
         self.create_subscription(PoseStamped, "/setpoint", self.on_setpoint, QOS)
-        self.create_timer(p["timer_period_s"], self.on_timer, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.step_timer = self.create_timer(p["timer_period_s"], self.on_timer, clock=steady)
+        # while holding, the step timer is off (no CPU taken from the renderer); this one times out
+        self.hold_timer = self.create_timer(p["lockstep_timeout_s"], self.on_hold_timeout, clock=steady,
+                                            autostart=False)
         self.publish_clock()
         self.get_logger().info(
             f"gains '{p['gains']}', scene '{self.scene.name}', start {list(p['start_pose'])}, "
@@ -132,7 +135,7 @@ class DynamicsNode(Node):
             self.sim.set_setpoint(pos.x, pos.y, pos.z, 2.0 * math.atan2(q.z, q.w))
             self.counters["setpoints_accepted"] += 1
         if self.holding_ns is not None and t == self.holding_ns:
-            self.holding_ns = None
+            self.release_hold()
 
     # --- stepping ----------------------------------------------------------------------------------
 
@@ -152,7 +155,7 @@ class DynamicsNode(Node):
         for _ in range(self.p["max_periods_per_callback"]):
             if time.monotonic() >= deadline:
                 return
-            if self.holding_ns is not None and not self.hold_released():
+            if self.holding_ns is not None:
                 return
             if not self.p["lockstep"] and self.sim.t_ns >= (time.monotonic() - self._wall0) * \
                     self.p["real_time_factor"] * 1e9:
@@ -185,19 +188,25 @@ class DynamicsNode(Node):
         self.publish_diagnostics()
         if self.p["lockstep"]:
             self.holding_ns = self.sim.t_ns
-            self._hold_since = time.monotonic()
             self.counters["lockstep_waits"] += 1
+            self.step_timer.cancel()
+            self.hold_timer.reset()
 
-    def hold_released(self) -> bool:
-        if time.monotonic() - self._hold_since < self.p["lockstep_timeout_s"]:
-            return False
+    def release_hold(self) -> None:
+        self.holding_ns = None
+        self.hold_timer.cancel()
+        if not self.done:
+            self.step_timer.reset()
+
+    def on_hold_timeout(self) -> None:
+        if self.holding_ns is None:
+            return
         self.counters["lockstep_timeouts"] += 1
         self.get_logger().warning(
             f"lockstep: no /setpoint stamped {self.holding_ns * 1e-9:.3f} s after {self.p['lockstep_timeout_s']} s"
             f" (timeout {self.counters['lockstep_timeouts']}); continuing with the last setpoint")
-        self.holding_ns = None
+        self.release_hold()
         self.publish_diagnostics()
-        return True
 
     def check_crash(self) -> bool:
         sim = self.sim
