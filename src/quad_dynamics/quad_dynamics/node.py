@@ -245,10 +245,10 @@ class DynamicsNode(Node):
         return msg
 
     def publish_state(self) -> None:
-        """/clock, /ground_truth/odom, /odom, /range/front at the current sim time."""
+        """/clock, /odom, /range/front, then /ground_truth/odom (the renderer's trigger) at the current
+        sim time: what the vehicle measures is out before the chain that ends in /setpoint starts."""
         s = self.sim.state
         self.publish_clock()
-        self.gt_pub.publish(self.odometry(s, [0.0] * 6, [0.0] * 6))
         self.odom_pub.publish(self.odometry(self.sim.measured, self.pose_cov, self.twist_cov))
         rng = Range()
         fill_stamp(rng.header.stamp, self.sim.t_ns)
@@ -259,6 +259,7 @@ class DynamicsNode(Node):
         d = self.scene.range_along(s[:2], s[3]) if all(math.isfinite(a) for a in s[:4]) else math.inf
         rng.range = d if d <= rng.max_range else math.inf
         self.range_pub.publish(rng)
+        self.gt_pub.publish(self.odometry(s, [0.0] * 6, [0.0] * 6))
 
     def publish_diagnostics(self) -> None:
         s = self.sim.state
