@@ -2,17 +2,16 @@
 
 POV-Ray's front end costs ~0.65 s of idle start-up per process, so one
 process runs in animation mode across frames in a private temporary
-directory. Each frame's SDL parses the scene geometry (right after the
-previous image is written, while we wait for the next pose), then passes
-two barriers, each a ``file_exists()`` on a FIFO: opening a FIFO for reading
-sleeps in open(2) until a writer comes, so POV-Ray waits without busy work.
-``go.fifo`` waits for the pose, written to ``pose.inc`` before it;
-``ack.fifo`` says the pose was read. POV-Ray opens a FIFO more than once per
-``file_exists`` (front end and parser), so a barrier is released by a
-"gate": we hold the FIFO open read-write until POV-Ray reaches the other
-barrier, which it cannot pass before we open that one's gate. The image is
-taken the moment POV-Ray closes it (inotify IN_CLOSE_WRITE), not when its
-front end gets round to the next frame (~0.17 s later).
+directory. Frame N's SDL parses the scene geometry (right after the previous
+image is written, while we wait for the next pose), then waits for its own
+pose file ``pose<N>.inc``: it loops on ``file_exists()`` of that file, and
+between checks sleeps in ``file_exists("wake.fifo")`` (opening a FIFO for
+reading blocks in open(2) until a writer comes: no busy work). We write the
+pose file atomically (rename), then hold ``wake.fifo`` open read-write until
+the frame's image is closed, so every open POV-Ray makes meanwhile passes at
+once. Correctness rests on the per-frame file name alone; the FIFO only
+saves CPU. The image is taken the moment POV-Ray closes it (inotify
+IN_CLOSE_WRITE), not when its front end gets round to the next frame.
 """
 from __future__ import annotations
 
@@ -114,24 +113,6 @@ def find_povray(executable: str = "povray") -> str:
     return path
 
 
-def _rendezvous(path: Path, deadline: float, proc: subprocess.Popen) -> None:
-    """Wait until POV-Ray opens the FIFO ``path`` for reading (it is then at that barrier)."""
-    box: dict[str, int] = {}
-    opener = threading.Thread(target=lambda: box.setdefault("fd", os.open(path, os.O_WRONLY)), daemon=True)
-    opener.start()
-    while opener.is_alive():
-        opener.join(min(0.05, max(0.0, deadline - time.monotonic())))
-        if opener.is_alive() and (time.monotonic() >= deadline or proc.poll() is not None):
-            unblock = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
-            opener.join()
-            os.close(box["fd"])
-            os.close(unblock)
-            if proc.poll() is not None:
-                raise RenderError(f"POV-Ray exited with code {proc.returncode}")
-            raise RenderError("timed out")
-    os.close(box["fd"])
-
-
 class Renderer:
     """Render fisheye frames of ``scene`` with ``model`` through one POV-Ray process.
 
@@ -160,20 +141,22 @@ class Renderer:
         self._traces: list[float] = []
         self._cond = threading.Condition()
         self._frame = 0
-        self._gates: dict[str, int] = {}
+        self._wake: int | None = None
         self._start()
 
     def _frame_sdl(self) -> str:
-        go = '#if (file_exists("go.fifo")) #end\n#include "pose.inc"\n#if (file_exists("ack.fifo")) #end\n'
-        return scene_sdl(self.scene) + go + lights_sdl()
+        wait = (
+            '#declare PoseFile = concat("pose", str(frame_number, 0, 0), ".inc");\n'
+            '#while (!file_exists(PoseFile))\n  #if (file_exists("wake.fifo")) #end\n#end\n'
+            "#include PoseFile\n"
+        )
+        return scene_sdl(self.scene) + wait + lights_sdl()
 
     def _start(self) -> None:
-        for name in ("go.fifo", "ack.fifo"):
-            fifo = self._dir / name
-            if fifo.exists():
-                fifo.unlink()
+        fifo = self._dir / "wake.fifo"
+        if not fifo.exists():
             os.mkfifo(fifo)
-        for old in self._dir.glob("frame*.ppm"):
+        for old in [*self._dir.glob("frame*.ppm"), *self._dir.glob("pose*.inc")]:
             old.unlink()
         args = [
             self.executable, "-D",
@@ -209,28 +192,26 @@ class Renderer:
             self._start()
         proc = self._proc
         deadline = time.monotonic() + self.timeout_s
+        self._frame += 1
+        pose = self._dir / f"pose{self._frame}.inc"
         try:
-            (self._dir / "pose.inc").write_text(camera_sdl(self.model, R_world_base, p_world_base))
-            self._pass("go", "ack", deadline, proc)
-            self._pass("ack", "go", deadline, proc)
-            self._frame += 1
+            pose.with_suffix(".tmp").write_text(camera_sdl(self.model, R_world_base, p_world_base))
+            pose.with_suffix(".tmp").replace(pose)
+            self._wake = os.open(self._dir / "wake.fifo", os.O_RDWR | os.O_NONBLOCK)
             name = f"frame{self._frame:0{len(str(_LAST_FRAME))}d}.ppm"
             self._watch.wait(name, deadline, proc)
+            self._sleep_povray()
+            pose.unlink()
             return self._read_image(self._dir / name)
         except RenderError as exc:
             self.stop()
             raise RenderError(self._reason(str(exc))) from None
 
-    def _pass(self, barrier: str, previous: str, deadline: float, proc: subprocess.Popen) -> None:
-        """Wait for POV-Ray at ``barrier``, hold its gate open, close the ``previous`` gate."""
-        _rendezvous(self._dir / f"{barrier}.fifo", deadline, proc)
-        self._close_gate(previous)
-        self._gates[barrier] = os.open(self._dir / f"{barrier}.fifo", os.O_RDWR | os.O_NONBLOCK)
-
-    def _close_gate(self, name: str) -> None:
-        fd = self._gates.pop(name, None)
-        if fd is not None:
-            os.close(fd)
+    def _sleep_povray(self) -> None:
+        """Close the wake FIFO: POV-Ray sleeps at the next frame's pose wait."""
+        if self._wake is not None:
+            os.close(self._wake)
+            self._wake = None
 
     @property
     def last_trace_s(self) -> float:
@@ -256,8 +237,7 @@ class Renderer:
         if proc is not None and proc.poll() is None:
             proc.kill()
             proc.wait()
-        for name in list(self._gates):
-            self._close_gate(name)
+        self._sleep_povray()
 
     def close(self) -> None:
         """Stop POV-Ray and remove the private directory."""

@@ -1,6 +1,6 @@
-"""A stand-in for POV-Ray in fault tests: speaks Renderer's FIFO protocol but
+"""A stand-in for POV-Ray in fault tests: speaks Renderer's pose-file protocol but
 writes a corrupt image (mode ``corrupt``), a wrong-size image (``wrong_size``),
-or never reaches a barrier (``hang``). Mode from FAKE_POVRAY_MODE."""
+or never renders (``hang``). Mode from FAKE_POVRAY_MODE."""
 import os
 import stat
 import sys
@@ -20,9 +20,11 @@ def fake_povray(tmp_path: Path, mode: str, monkeypatch) -> str:
     return str(script)
 
 
-def _barrier(name: str) -> None:
-    with open(name, "rb"):
-        pass
+def _wait_pose(frame: int) -> None:
+    """Renderer's protocol: sleep on wake.fifo until pose<frame>.inc exists."""
+    while not os.path.exists(f"pose{frame}.inc"):
+        with open("wake.fifo", "rb"):
+            pass
 
 
 def main() -> None:
@@ -32,8 +34,7 @@ def main() -> None:
         return
     frame = 1
     while True:
-        _barrier("go.fifo")
-        _barrier("ack.fifo")
+        _wait_pose(frame)
         path = f"frame{frame:08d}.ppm"
         if mode == "wrong_size":
             cv2.imwrite(path, np.zeros((10, 12, 3), np.uint8))
