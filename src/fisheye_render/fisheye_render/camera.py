@@ -1,7 +1,8 @@
 """The downward equidistant fisheye camera (pure Python, no ROS).
 
 Mount per INTERFACES.md: optical axis straight down out of the underside,
-top of the image forward. Model r = f * theta (the seed's fisheye, ch. 2),
+top of the image forward. Equidistant model r = f * theta (INTERFACES.md; the
+seed projects lines through the fisheye in §3.1),
 pixel centres at integer coordinates (ROS convention).
 """
 from __future__ import annotations

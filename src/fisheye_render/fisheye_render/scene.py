@@ -64,7 +64,7 @@ class Scene:
     wall_colours: tuple[str, ...] = ("purple", "white", "green")
     panel_length: float = 4.0
 
-    def _rect_bounds(self) -> np.ndarray:
+    def corridor_bounds(self) -> np.ndarray:
         """(M, 4) [a0, a1, b0, b1] of each corridor rectangle in its own frame."""
         half = self.width / 2.0
         return np.array(
@@ -79,7 +79,7 @@ class Scene:
 
     def _inside_each(self, xy: np.ndarray, tol: float = _EPS) -> np.ndarray:
         """(M, N) bool: point n inside corridor rectangle m (boundary included)."""
-        bounds = self._rect_bounds()
+        bounds = self.corridor_bounds()
         out = np.empty((len(self.corridors), len(xy)), dtype=bool)
         for i, (a0, a1, b0, b1) in enumerate(bounds):
             a, b = self._local(xy, i)
@@ -131,7 +131,7 @@ class Scene:
         containing corridors); outside the free space, the distance to the nearest
         centre-line segment. Accepts (2,) or (N, 2)."""
         pts, single = _as_points(xy)
-        bounds = self._rect_bounds()
+        bounds = self.corridor_bounds()
         inside = self._inside_each(pts)
         lat = np.empty((len(self.corridors), len(pts)))
         line = np.empty_like(lat)
@@ -173,7 +173,7 @@ def _union_boundary(scene: Scene) -> np.ndarray:
     a piece is a wall when exactly one of its two sides is free space.
     """
     rects = []
-    for i, (a0, a1, b0, b1) in enumerate(scene._rect_bounds()):
+    for i, (a0, a1, b0, b1) in enumerate(scene.corridor_bounds()):
         c = scene.corridors[i]
         corners = [c.start + a * c.direction + b * c.perp for a, b in ((a0, b0), (a1, b0), (a1, b1), (a0, b1))]
         rects.append(np.array(corners))

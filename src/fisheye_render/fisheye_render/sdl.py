@@ -53,7 +53,7 @@ class _Frame:
 def _wall_owner(scene: Scene, seg: np.ndarray) -> tuple[int, str] | None:
     """(corridor, side) whose side line holds the wall segment, or None for an end wall."""
     half = scene.width / 2.0
-    bounds = scene._rect_bounds()
+    bounds = scene.corridor_bounds()
     for i, c in enumerate(scene.corridors):
         d = seg - c.start
         a, b = d @ c.direction, d @ c.perp
