@@ -108,7 +108,6 @@ class DynamicsNode(Node):
         # while holding, the step timer is off (no CPU taken from the renderer); this one times out
         self.hold_timer = self.create_timer(p["lockstep_timeout_s"], self.on_hold_timeout, clock=steady,
                                             autostart=False)
-        self.publish_clock()
         self.get_logger().info(
             f"gains '{p['gains']}', scene '{self.scene.name}', start {list(p['start_pose'])}, "
             f"lockstep {p['lockstep']} (vision period {p['vision_period_s']} s)")
