@@ -38,6 +38,8 @@ class FrameRenderer:
     def __init__(self, renderer: Renderer, period_s: float) -> None:
         self.renderer = renderer
         self.period = period_ns(period_s)
+        if self.period <= 0:
+            raise ValueError(f"period must be positive, got {period_s} s")
         self.frames_rendered = 0
         self.render_failures = 0
         self.render_retries = 0

@@ -36,9 +36,10 @@ class RenderNode(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__(NODE_NAME, **kwargs)
-        for name, value in default_parameters().items():
+        defaults = default_parameters()
+        for name, value in defaults.items():
             self.declare_parameter(name, value)
-        p = {name: self.get_parameter(name).value for name in default_parameters()}
+        p = {name: self.get_parameter(name).value for name in defaults}
         self.model = FisheyeModel.default(p["width"], p["height"], p["fov_deg"])
         quality = RenderQuality(p["quality"], p["antialias"], p["antialias_threshold"], p["threads"])
         renderer = Renderer(load_scene(p["scene"]), self.model, quality, p["render_timeout_s"], p["povray_executable"])
