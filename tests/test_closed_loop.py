@@ -46,6 +46,7 @@ def flight(ros, tmp_path):
     deadline = time.monotonic() + 120
     while planner.planner.phase is not Phase.COMPLETE and not dynamics.done and time.monotonic() < deadline:
         executor.spin_once(timeout_sec=0.05)
+    executor.remove_node(dynamics)  # nothing new is published: the drain below takes what is queued
     end = time.monotonic() + 1.0
     while time.monotonic() < end:
         executor.spin_once(timeout_sec=0.05)

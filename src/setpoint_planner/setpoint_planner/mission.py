@@ -86,28 +86,51 @@ class Child:
     log: Path
 
 
-def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path) -> list[Child]:
-    """Recorder first, dynamics (the clock and the lockstep) last."""
+def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path, monitor: Node) -> list[Child]:
+    """Recorder first; dynamics (the clock and the lockstep) last, once the chain is up."""
     width, height = (int(v) for v in args.resolution.lower().split("x"))
-    sim = ["-p", "use_sim_time:=true"]
+    sim = {"use_sim_time": "true"}
     nodes = [
-        ("recorder_node", "setpoint_planner", [*sim, "-p", f"bag_path:={bag}"]),
-        ("planner_node", "setpoint_planner", [*sim, "-p", f"scene:={args.scene}"]),
+        ("recorder_node", "setpoint_planner", {**sim, "bag_path": bag}),
+        ("planner_node", "setpoint_planner", {**sim, "scene": args.scene}),
         ("vp_attitude_node", "vp_attitude", sim),
-        ("render_node", "fisheye_render", [*sim, "-p", f"scene:={args.scene}", "-p", f"period:={args.vision_period}",
-                                           "-p", f"width:={width}", "-p", f"height:={height}"]),
-        ("dynamics_node", "quad_dynamics", ["-p", f"scene:={args.scene}", "-p", f"vision_period_s:={args.vision_period}",
-                                            "-p", f"seed:={args.seed}"]),
+        ("render_node", "fisheye_render", {**sim, "scene": args.scene, "period": args.vision_period,
+                                           "width": width, "height": height}),
+        ("dynamics_node", "quad_dynamics", {"scene": args.scene, "vision_period_s": args.vision_period,
+                                            "seed": args.seed}),
     ]
     children = []
-    for exe, pkg, overrides in nodes:
+    for exe, pkg, values in nodes:
+        # Node-scoped, or the params file's node-scoped value would win over a plain -p.
+        overrides = [a for k, v in values.items() for a in ("-p", f"{exe}:{k}:={v}")]
+        if exe == "dynamics_node":
+            wait_for_chain(monitor, children, args.startup_timeout)
         log = log_dir / f"{exe}.log"
         with log.open("w") as out:
             proc = subprocess.Popen(
                 [args.run_node, pkg, exe, "--ros-args", "--params-file", params_file(pkg, exe), *overrides],
                 stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, start_new_session=True)
         children.append(Child(exe, proc, log))
+        print(f"[sim] started {exe} (pid {proc.pid}), log {log}", flush=True)
     return children
+
+
+# (topic, publishers, subscribers) in the graph before the simulator may publish t_0: the
+# monitor and the recorder subscribe too.
+CHAIN = (("/ground_truth/odom", 0, 3), ("/odom", 0, 3), ("/fisheye/image_raw", 1, 2), ("/fisheye/camera_info", 1, 2),
+         ("/vp_attitude/status", 1, 3), ("/setpoint", 1, 1))
+
+
+def wait_for_chain(monitor: Node, children: list[Child], timeout_s: float) -> None:
+    """Until every node of the lockstep chain is in the graph (or a child died, or the timeout)."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline and all(c.proc.poll() is None for c in children):
+        if all(monitor.count_publishers(t) >= pubs and monitor.count_subscribers(t) >= subs
+               for t, pubs, subs in CHAIN):
+            return
+        rclpy.spin_once(monitor, timeout_sec=0.1)
+    print("[sim] warning: the vision chain is not complete in the ROS graph; starting the simulator anyway",
+          file=sys.stderr)
 
 
 def params_file(pkg: str, exe: str) -> str:
@@ -128,6 +151,13 @@ def stop(children: list[Child], timeout_s: float = 15.0) -> None:
             except subprocess.TimeoutExpired:
                 c.proc.kill()
                 c.proc.wait()
+
+
+def drain(node: Node, seconds: float) -> None:
+    """Take what is still queued for the monitor."""
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        rclpy.spin_once(node, timeout_sec=0.05)
 
 
 def _interrupt(signum, frame) -> None:
@@ -151,7 +181,7 @@ def run(args: argparse.Namespace) -> int:
     progress = Progress()
     rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
     monitor = MonitorNode(progress)
-    children = start_nodes(args, bag, log_dir)
+    children = start_nodes(args, bag, log_dir, monitor)
     interrupted = False
     signal.signal(signal.SIGTERM, _interrupt)
     tty = sys.stdout.isatty()
@@ -167,7 +197,10 @@ def run(args: argparse.Namespace) -> int:
             if time.monotonic() - last_print > (1.0 if tty else 10.0):
                 last_print = time.monotonic()
                 print(("\r" if tty else "") + progress_line(progress, wall), end="" if tty else "\n", flush=True)
-            if died or progress.mission_complete or progress.crashed or progress.sim_time_s >= args.duration:
+            if died:
+                drain(monitor, 0.5)  # a crashing simulator reports on /diagnostics before it exits
+                break
+            if progress.mission_complete or progress.crashed or progress.sim_time_s >= args.duration:
                 break
     except KeyboardInterrupt:
         interrupted = True
@@ -177,18 +210,19 @@ def run(args: argparse.Namespace) -> int:
     stop(children)
     monitor.destroy_node()
     rclpy.try_shutdown()
-    crashed = progress.crashed or any(c.name == "dynamics_node" and c.proc.returncode == 1 for c in died)
-    dead = [c for c in died if not (crashed and c.name == "dynamics_node")]
-    for c in dead:
-        print(f"[sim] {c.name} died (exit {c.proc.returncode}); last lines of its log:", file=sys.stderr)
-        print("".join(c.log.read_text().splitlines(keepends=True)[-15:]), file=sys.stderr)
     target = bag / "logs" if bag.exists() else bag.with_name(bag.name + "-logs")
     shutil.move(str(log_dir), str(target))
     if not bag.exists():
         print(f"[sim] no bag was written; node logs in {target}", file=sys.stderr)
         return EXIT_DIED
-    summary = write_report(bag, args.scene, crashed=crashed, wall_time_s=wall_time, seed=args.seed,
-                           interrupted=interrupted, processes_died=[c.name for c in dead])
+    summary = write_report(bag, args.scene, wall_time_s=wall_time, seed=args.seed, interrupted=interrupted)
+    crashed = summary["crashed"] = summary["crashed"] or progress.crashed
+    dead = [c for c in died if not (crashed and c.name == "dynamics_node" and c.proc.returncode == EXIT_CRASH)]
+    summary["processes_died"] = [c.name for c in dead]
+    (bag / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    for c in dead:
+        print(f"[sim] {c.name} died (exit {c.proc.returncode}); last lines of {target / c.log.name}:", file=sys.stderr)
+        print("".join((target / c.log.name).read_text().splitlines(keepends=True)[-15:]), file=sys.stderr)
     print(json.dumps({k: v for k, v in summary.items() if k != "recorded_counts"}, indent=2))
     print(f"[sim] bag, summary.json, trajectory.png, errors.png and logs/ in {bag}")
     if crashed:
@@ -205,6 +239,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--resolution", default="640x480")
     parser.add_argument("--out", default="bags")
     parser.add_argument("--name", default="", help="run folder name (default: date-time, scene, seed)")
+    parser.add_argument("--startup-timeout", type=float, default=60.0, help="wall seconds for the nodes to come up")
     parser.add_argument("--run-node", required=True, help="path of scripts/run_node.sh")
     return run(parser.parse_args(argv))
 

@@ -3,17 +3,20 @@ from __future__ import annotations
 
 import importlib
 import os
+import signal
+import threading
 import time
 
 import rclpy
 import yaml
 from ament_index_python.packages import get_package_share_directory
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
 
 from setpoint_planner.bag import CONTRACT_TOPICS, RunBag
 
+DRAIN_QUIET_S = 0.5
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 
 
@@ -47,12 +50,21 @@ class RecorderNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
+    """Record until SIGINT/SIGTERM, then take what is still queued (quiet for `DRAIN_QUIET_S`)
+    before finalising the bag, so the messages published just before the stop are kept."""
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: stop.set())
     node = RecorderNode()
     try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        while not stop.is_set():
+            rclpy.spin_once(node, timeout_sec=0.1)
+        written, quiet_since = sum(node.bag.counts.values()), time.monotonic()
+        while time.monotonic() - quiet_since < DRAIN_QUIET_S:
+            rclpy.spin_once(node, timeout_sec=0.05)
+            if (now := sum(node.bag.counts.values())) != written:
+                written, quiet_since = now, time.monotonic()
     finally:
         node.close()
         node.destroy_node()

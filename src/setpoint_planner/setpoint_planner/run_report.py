@@ -16,6 +16,8 @@ from fisheye_render.camera import R_BASE_CAM
 from fisheye_render.scene import Scene, load_scene
 
 NS = 1_000_000_000
+CRASH_STATUS = "dynamics_node: simulator"
+ERROR_LEVEL = 2
 
 
 @dataclass
@@ -34,6 +36,7 @@ class RunData:
     render_wall_s: float          # sum of per-frame POV-Ray time reported by render_node
     turn_position: np.ndarray | None
     mission_complete: bool
+    crashed: bool                 # the simulator reported a crash on /diagnostics
     counts: dict[str, int]
 
 
@@ -45,7 +48,7 @@ def read_run(bag: Path) -> RunData:
     """Decode the topics a summary needs; a clear error when the bag lacks them."""
     typestore = get_typestore(Stores.ROS2_JAZZY)
     gt, sp, status, poses = [], [], [], []
-    render_s, turn, complete = 0.0, None, False
+    render_s, turn, complete, crashed = 0.0, None, False, False
     with AnyReader([Path(bag)], default_typestore=typestore) as reader:
         counts = {c.topic: c.msgcount for c in reader.connections}
         wanted = [c for c in reader.connections if c.topic in
@@ -68,6 +71,8 @@ def read_run(bag: Path) -> RunData:
                     values = {kv.key: kv.value for kv in s.values}
                     if s.name == "render_node: frame" and "render_wall_s" in values:
                         render_s += float(values["render_wall_s"])
+                    elif s.name == CRASH_STATUS and s.level == ERROR_LEVEL:
+                        crashed = True
                     elif s.name == "planner_node: mission":
                         complete = complete or s.message == "mission complete"
                         if values.get("turn_position"):
@@ -86,7 +91,7 @@ def read_run(bag: Path) -> RunData:
         vision_t=st_a[:, 0] / NS, vision_accepted=st_a[:, 1].astype(bool),
         pose_t=po_a[:, 0] / NS,
         R_cam_world_est=Rotation.from_quat(po_a[:, 1:5]).as_matrix() if len(po_a) else np.zeros((0, 3, 3)),
-        render_wall_s=render_s, turn_position=turn, mission_complete=complete, counts=counts)
+        render_wall_s=render_s, turn_position=turn, mission_complete=complete, crashed=crashed, counts=counts)
 
 
 def attitude_errors_deg(run: RunData) -> tuple[np.ndarray, np.ndarray]:
@@ -104,6 +109,7 @@ def summarize(run: RunData, scene: Scene, **extra) -> dict:
     _, err = attitude_errors_deg(run)
     summary = {
         "mission_complete": run.mission_complete,
+        "crashed": run.crashed,
         "sim_time_s": float(run.t[-1]),
         "render_time_s": run.render_wall_s,
         "distance_flown_m": float(np.linalg.norm(np.diff(run.position, axis=0), axis=1).sum()),
