@@ -1,6 +1,8 @@
 """Renderer: the corridor looks like the scene; faults (missing, timeout, corrupt, wrong size)."""
 import math
+import os
 import shutil
+import time
 
 import numpy as np
 import pytest
@@ -84,3 +86,21 @@ def test_povray_error_is_reported_with_its_message():
     with BrokenSdlRenderer(load_scene("test_turn"), FisheyeModel.default(64, 48), timeout_s=10.0) as r:
         with pytest.raises(RenderError, match="exited with code .*Parse Error"):
             r.render(np.eye(3), [2.0, 0.0, 1.2])
+
+
+def _cpu_s(pid: int) -> float:
+    fields = open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+@pytest.mark.skipif(not HAVE_POVRAY, reason="povray not installed")
+def test_idle_povray_does_not_busy_wait():
+    with Renderer(load_scene("test_turn"), FisheyeModel.default(64, 48)) as r:
+        r.render(np.eye(3), [2.0, 0.0, 1.2])
+        time.sleep(0.5)
+        before = _cpu_s(r._proc.pid)
+        time.sleep(2.0)
+        idle = _cpu_s(r._proc.pid) - before
+        image = r.render(np.eye(3), [2.5, 0.0, 1.2])
+    assert idle < 0.1, f"POV-Ray used {idle:.2f} CPU-s in 2 s while waiting for a pose"
+    assert image.shape == (48, 64, 3)
