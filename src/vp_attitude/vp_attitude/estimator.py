@@ -6,6 +6,7 @@ Pure NumPy/OpenCV, no ROS: the node, the `estimate` CLI and tuning tools call it
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -62,6 +63,15 @@ def frame_rng(seed: int, stamp_ns: int) -> np.random.Generator:
     return np.random.default_rng([int(seed) & 0xFFFFFFFF, int(stamp_ns) & 0xFFFFFFFFFFFFFFFF])
 
 
+PLANE_STAGE_FIELDS: frozenset[str] = frozenset({
+    "blur_kernel", "canny_low", "canny_high", "rim_margin_px", "min_component_pixels", "junction_angle_deg",
+    "plane_hypotheses", "plane_score_points", "plane_inlier_deg", "gradient_tolerance_deg",
+    "min_pair_separation_deg", "max_planes_per_component", "min_plane_pixels", "min_plane_length_deg",
+    "min_image_level", "seed",
+})
+"""The VpParams fields `line_planes` depends on; the others only act in `attitude_from_planes`."""
+
+
 def estimate_attitude(
     image: np.ndarray,
     model: FisheyeModel,
@@ -70,29 +80,50 @@ def estimate_attitude(
     rng: np.random.Generator,
 ) -> VpResult:
     """R_cam_world of one grey or RGB fisheye image, labelled after the prior."""
+    return attitude_from_planes(line_planes(image, model, params, rng), R_cam_world_prior, params, rng)
+
+
+def line_planes(image: np.ndarray, model: FisheyeModel, params: VpParams, rng: np.random.Generator) -> VpResult:
+    """Edges and projection planes (seed §3.1): the part independent of the prior and of the
+    vanishing-point thresholds, so a tuner can compute it once per frame. Reason
+    "size_mismatch" / "black_image", or "planes" for evidence `attitude_from_planes` goes on with."""
     t0 = time.perf_counter()
-
-    def done(reason: str, **kw) -> VpResult:
-        return VpResult(accepted=reason == "accepted", reason=reason, ms=1e3 * (time.perf_counter() - t0), **kw)
-
     gray = to_gray(image)
     if gray.shape != (model.height, model.width):
-        return done("size_mismatch")
+        return VpResult(accepted=False, reason="size_mismatch", ms=1e3 * (time.perf_counter() - t0))
     if int(gray.max()) < params.min_image_level:
-        return done("black_image")
+        return VpResult(accepted=False, reason="black_image", ms=1e3 * (time.perf_counter() - t0))
     edges = detect_edges(gray, model, params)
     planes = extract_planes(edges, params, rng)
     normals = planes.normals
-    found = dict(
+    return VpResult(
+        accepted=False,
+        reason="planes",
         planes=len(normals),
         plane_normals=normals,
         plane_labels=np.full(len(normals), -1, np.int64),
         plane_support=planes.support,
         edge_pixels=edges.pixels,
         edge_plane=planes.point_plane,
+        ms=1e3 * (time.perf_counter() - t0),
     )
+
+
+def attitude_from_planes(
+    evidence: VpResult, R_cam_world_prior: np.ndarray, params: VpParams, rng: np.random.Generator
+) -> VpResult:
+    """Vanishing directions, ordering, joint refit and acceptance (seed §3.2) on `line_planes`' output."""
+    t0 = time.perf_counter()
+    if evidence.reason != "planes":
+        return evidence
+
+    def done(reason: str, **kw) -> VpResult:
+        ms = evidence.ms + 1e3 * (time.perf_counter() - t0)
+        return dataclasses.replace(evidence, accepted=reason == "accepted", reason=reason, ms=ms, **kw)
+
+    normals = evidence.plane_normals
     if len(normals) < 2 * params.min_planes_per_direction:
-        return done("few_planes", **found)
+        return done("few_planes")
     directions = three_directions(
         normals,
         params.vp_threshold,
@@ -103,14 +134,14 @@ def estimate_attitude(
         rng,
     )
     if directions is None:
-        return done("no_directions", **found)
+        return done("no_directions")
     R = order_rotation(directions, R_cam_world_prior)
     R, _ = refine_rotation(normals, R, params.vp_threshold, iterations=2)
     R, labels = refine_rotation(normals, R, params.refine_threshold)
     per_dir = tuple(int(c) for c in np.bincount(labels[labels >= 0], minlength=3))
     used = labels >= 0
     residual = np.einsum("ij,ij->i", normals[used], R[:, labels[used]].T)
-    fit = dict(
+    found = dict(
         R_cam_world=R,
         plane_labels=labels,
         planes_per_direction=per_dir,
@@ -118,14 +149,13 @@ def estimate_attitude(
         orthogonality_deg=_orthogonality_error_deg(normals, labels, R, params.min_planes_per_direction),
         jump_deg=rotation_angle_deg(R, R_cam_world_prior),
     )
-    found.update(fit)
     if sorted(per_dir)[1] < params.min_planes_per_direction:
         return done("weak_directions", **found)
-    if not fit["orthogonality_deg"] <= params.max_orthogonality_error_deg:
+    if not found["orthogonality_deg"] <= params.max_orthogonality_error_deg:
         return done("not_orthogonal", **found)
-    if not fit["fit_rms_deg"] <= params.max_fit_rms_deg:
+    if not found["fit_rms_deg"] <= params.max_fit_rms_deg:
         return done("poor_fit", **found)
-    if not fit["jump_deg"] <= params.max_jump_deg:
+    if not found["jump_deg"] <= params.max_jump_deg:
         return done("jump", **found)
     return done("accepted", **found)
 
