@@ -26,6 +26,7 @@ import subprocess
 import tempfile
 import threading
 import time
+import weakref
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -113,6 +114,20 @@ def find_povray(executable: str = "povray") -> str:
     return path
 
 
+def _kill(proc: subprocess.Popen) -> None:
+    if proc.poll() is None:
+        proc.kill()
+        proc.wait()
+
+
+def _cleanup(live: list[subprocess.Popen], directory: Path) -> None:
+    """Kill the POV-Ray processes still running and remove the private directory."""
+    for proc in live:
+        _kill(proc)
+    live.clear()
+    shutil.rmtree(directory, ignore_errors=True)
+
+
 class Renderer:
     """Render fisheye frames of ``scene`` with ``model`` through one POV-Ray process.
 
@@ -136,6 +151,8 @@ class Renderer:
         self._dir = Path(tempfile.mkdtemp(prefix="fisheye_render_"))
         (self._dir / "scene.pov").write_text(self._frame_sdl())
         self._watch = _CloseWatch(self._dir)
+        self._live: list[subprocess.Popen] = []
+        self._finalizer = weakref.finalize(self, _cleanup, self._live, self._dir)
         self._proc: subprocess.Popen | None = None
         self._log: collections.deque[str] = collections.deque(maxlen=40)
         self._traces: list[float] = []
@@ -167,6 +184,7 @@ class Renderer:
             args, cwd=self._dir, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
             text=True, errors="replace",
         )
+        self._live.append(self._proc)
         self._traces = []
         self._frame = 0
         self._watch.closed.clear()
@@ -234,16 +252,17 @@ class Renderer:
     def stop(self) -> None:
         """Stop the POV-Ray process (a later render starts a new one)."""
         proc, self._proc = self._proc, None
-        if proc is not None and proc.poll() is None:
-            proc.kill()
-            proc.wait()
+        if proc is not None:
+            _kill(proc)
+            self._live.remove(proc)
         self._sleep_povray()
 
     def close(self) -> None:
-        """Stop POV-Ray and remove the private directory."""
+        """Stop POV-Ray and remove the private directory (also done at garbage
+        collection or interpreter exit, so an exception never leaves POV-Ray waiting)."""
         self.stop()
         self._watch.close()
-        shutil.rmtree(self._dir, ignore_errors=True)
+        self._finalizer()
 
     def __enter__(self) -> Renderer:
         return self
