@@ -40,6 +40,8 @@ from .sdl import camera_sdl, lights_sdl, scene_sdl
 POVRAY_PACKAGE = "povray"
 _TRACE_RE = re.compile(r"Trace Time:.*\(([0-9.]+) seconds\)")
 _LAST_FRAME = 99999999
+_SETPRIV = shutil.which("setpriv")
+"""util-linux setpriv: POV-Ray gets SIGKILL when the renderer's process dies (even by SIGKILL)."""
 
 
 _IN_CLOSE_WRITE = 0x00000008
@@ -180,6 +182,8 @@ class Renderer:
             f"+W{self.model.width}", f"+H{self.model.height}", "+FP",
             "+KFI1", f"+KFF{_LAST_FRAME}", "+Oframe.ppm", *self.quality.flags(), "scene.pov",
         ]
+        if _SETPRIV is not None:
+            args = [_SETPRIV, "--pdeathsig", "KILL", "--", *args]
         self._proc = subprocess.Popen(
             args, cwd=self._dir, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
             text=True, errors="replace",
