@@ -23,6 +23,7 @@ setup(
         "console_scripts": [
             'vp_attitude_node = vp_attitude.node:main',
             'estimate = vp_attitude.estimate_cli:main',
+            'tune = vp_attitude.tune:main',
         ],
     },
 )

@@ -5,3 +5,4 @@ planner_node:
     altitude_m: 1.5             # held altitude z*, metres
     turn_distance_m: 2.5        # /range/front below this (first corridor): take the turn, metres
     stop_distance_m: 2.5        # /range/front below this (last corridor): hold, mission complete, metres
+    align_deg: 15.0             # after the turn: advance (and trust /range/front) once the yaw is this close, degrees

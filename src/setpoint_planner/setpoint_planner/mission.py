@@ -93,12 +93,14 @@ def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path, monitor: Nod
     nodes = [
         ("recorder_node", "setpoint_planner", {**sim, "bag_path": bag}),
         ("planner_node", "setpoint_planner", {**sim, "scene": args.scene}),
-        ("vp_attitude_node", "vp_attitude", sim),
+        ("vp_attitude_node", "vp_attitude", {**sim}),
         ("render_node", "fisheye_render", {**sim, "scene": args.scene, "period": args.vision_period,
                                            "width": width, "height": height}),
         ("dynamics_node", "quad_dynamics", {"scene": args.scene, "vision_period_s": args.vision_period,
                                             "seed": args.seed}),
     ]
+    for exe, _, values in nodes:
+        values.update(args.param.get(exe, {}))
     children = []
     for exe, pkg, values in nodes:
         # Node-scoped, or the params file's node-scoped value would win over a plain -p.
@@ -230,6 +232,21 @@ def run(args: argparse.Namespace) -> int:
     return EXIT_DIED if dead else EXIT_OK
 
 
+NODES = ("recorder_node", "planner_node", "vp_attitude_node", "render_node", "dynamics_node")
+
+
+def parse_params(items: list[str]) -> dict[str, dict[str, str]]:
+    """NODE:NAME:=VALUE overrides, by node."""
+    out: dict[str, dict[str, str]] = {}
+    for item in items:
+        exe, _, rest = item.partition(":")
+        name, sep, value = rest.partition(":=")
+        if not sep or not name or exe not in NODES:
+            raise argparse.ArgumentTypeError(f"--param {item!r}: expected NODE:NAME:=VALUE, NODE one of {NODES}")
+        out.setdefault(exe, {})[name] = value
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="sim.sh", description="Fly the corridor mission and record it.")
     parser.add_argument("--scene", default="two_corridors")
@@ -239,9 +256,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--resolution", default="640x480")
     parser.add_argument("--out", default="bags")
     parser.add_argument("--name", default="", help="run folder name (default: date-time, scene, seed)")
+    parser.add_argument("--param", action="append", default=[], metavar="NODE:NAME:=VALUE",
+                        help="override one node parameter, e.g. planner_node:step_m:=0.5 (repeatable)")
     parser.add_argument("--startup-timeout", type=float, default=60.0, help="wall seconds for the nodes to come up")
     parser.add_argument("--run-node", required=True, help="path of scripts/run_node.sh")
-    return run(parser.parse_args(argv))
+    args = parser.parse_args(argv)
+    try:
+        args.param = parse_params(args.param)
+    except argparse.ArgumentTypeError as e:
+        parser.error(str(e))
+    return run(args)
 
 
 if __name__ == "__main__":

@@ -47,7 +47,8 @@ class PlannerNode(Node):
         scene = load_scene(p["scene"])
         self.planner = CorridorPlanner(PlannerParams(
             step_m=p["step_m"], altitude_m=p["altitude_m"], turn_distance_m=p["turn_distance_m"],
-            stop_distance_m=p["stop_distance_m"], turn=scene.turn, turn_offset_m=scene.width / 2))
+            stop_distance_m=p["stop_distance_m"], turn=scene.turn, turn_offset_m=scene.width / 2,
+            align_deg=p["align_deg"]))
         self.odom: Odometry | None = None
         self.range_front = float("inf")
         self.poses: dict[int, np.ndarray] = {}

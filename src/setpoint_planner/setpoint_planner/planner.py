@@ -29,6 +29,7 @@ class PlannerParams:
     stop_distance_m: float   # front range below which the mission ends (last corridor), metres
     turn: str | None         # 'left' | 'right' | None, from the scene file
     turn_offset_m: float     # distance from the end wall to the next corridor's centre line (half the width)
+    align_deg: float         # after the turn, advance (and trust the front range) once the yaw is this close
 
 
 @dataclass(frozen=True)
@@ -70,7 +71,7 @@ class CorridorPlanner:
     yaw: float = 0.0
     phase: Phase | None = None
     R_world_corridor: np.ndarray | None = None
-    stop_armed: bool = True
+    aligned: bool = True
     counters: PlannerCounters = field(default_factory=PlannerCounters)
     turn_position: np.ndarray | None = None
 
@@ -119,12 +120,15 @@ class CorridorPlanner:
         if self.phase is Phase.FIRST_CORRIDOR and range_front < self.params.turn_distance_m:
             self._take_turn(position, range_front)
             return self._current()
-        if self.phase is Phase.LAST_CORRIDOR and self.stop_armed and range_front < self.params.stop_distance_m:
+        if not self.aligned:
+            heading = np.arctan2(R_world_base[1, 0], R_world_base[0, 0])
+            if abs(np.angle(np.exp(1j * (heading - self.yaw)))) > np.radians(self.params.align_deg):
+                return self._current()
+            self.aligned = True
+        if self.phase is Phase.LAST_CORRIDOR and range_front < self.params.stop_distance_m:
             self.phase = Phase.COMPLETE
             self.setpoint = np.array([position[0], position[1], self.params.altitude_m])
             return self._current()
-        if self.phase is Phase.LAST_CORRIDOR and not self.stop_armed and range_front > self.params.turn_distance_m:
-            self.stop_armed = True
 
         axis_world = self.R_world_corridor @ self.corridor_axis()
         self.yaw = float(np.arctan2(axis_world[1], axis_world[0]))
@@ -134,7 +138,8 @@ class CorridorPlanner:
 
     def _take_turn(self, position: np.ndarray, range_front: float) -> None:
         """Put the setpoint on the next corridor's centre line, turn the yaw by 90 deg and switch axis
-        (seed §5.3); the advance along the new axis starts at the next update, so the corner is not cut."""
+        (seed §5.3). The advance along the new axis waits until the vehicle faces it: the corner is
+        not cut, and the front range looks down the new corridor before it can end the mission."""
         forward = advance_step(self.R_world_corridor, np.array([1.0, 0.0, 0.0]), 1.0)
         forward /= np.linalg.norm(forward)
         along = float(forward @ (position - self.setpoint)) + range_front - self.params.turn_offset_m
@@ -143,7 +148,7 @@ class CorridorPlanner:
         self.yaw = float(np.arctan2(turned[1], turned[0]))
         self.turn_position = np.asarray(position, dtype=float).copy()
         self.phase = Phase.LAST_CORRIDOR
-        self.stop_armed = False
+        self.aligned = False
 
     def _current(self) -> Setpoint:
         return Setpoint(self.setpoint.copy(), self.yaw)

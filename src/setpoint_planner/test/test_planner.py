@@ -10,7 +10,7 @@ R_BASE_CAM = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
 
 def params(turn="left"):
     return PlannerParams(step_m=1.0, altitude_m=1.5, turn_distance_m=2.5, stop_distance_m=2.5,
-                         turn=turn, turn_offset_m=1.2)
+                         turn=turn, turn_offset_m=1.2, align_deg=15.0)
 
 
 def perfect_vision(R_world_base):
@@ -81,9 +81,13 @@ def test_turn_puts_the_setpoint_on_the_next_centre_line_and_switches_axis(turn, 
     np.testing.assert_allclose(sp.position, [38.8, 0.0, 1.5], atol=1e-9)
     assert np.degrees(sp.yaw) == pytest.approx(sign * 90.0)
     np.testing.assert_allclose(planner.turn_position, [37.8, 0.0, 1.5])
-    # Still facing the old end wall: the stop is not armed yet; the advance follows the new axis.
-    sp = planner.advance_setpoint(np.array([38.5, 0.3, 1.5]), R_wb, R_BASE_CAM, vision, 1.5)
+    # Still facing the old end wall (1.5 m away, under the stop distance): hold, no stop.
+    sp = planner.advance_setpoint(np.array([38.5, 0.0, 1.5]), R_wb, R_BASE_CAM, vision, 1.5)
     assert planner.phase is Phase.LAST_CORRIDOR
+    np.testing.assert_allclose(sp.position, [38.8, 0.0, 1.5], atol=1e-9)
+    # Facing the new corridor (within 15 deg): the advance follows the new axis.
+    R_turned = Rotation.from_euler("z", sign * np.radians(80.0)).as_matrix()
+    sp = planner.advance_setpoint(np.array([38.8, 0.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned), 30.0)
     np.testing.assert_allclose(sp.position, [38.8, sign * 1.0, 1.5], atol=1e-9)
 
 
