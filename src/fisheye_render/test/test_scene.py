@@ -89,3 +89,16 @@ def test_bad_scene_files_raise_clear_errors(tmp_path):
     bad.write_text("width: [\n")
     with pytest.raises(ValueError, match="not valid YAML"):
         load_scene(str(bad))
+
+
+def test_right_turn_scene(tmp_path):
+    path = tmp_path / "right.yaml"
+    path.write_text("width: 2.0\nheight: 3.0\nturn: right\ncorridors:\n"
+                    "- {start: [0, 0], direction: [1, 0], length: 10, window_side: left}\n"
+                    "- {start: [9, 0], direction: [0, -1], length: 5}\n")
+    s = load_scene(str(path))
+    seg = {tuple(np.round(x, 6).ravel()) for x in s.wall_segments()}
+    assert seg == {(0.0, -1.0, 0.0, 1.0), (0.0, -1.0, 8.0, -1.0), (0.0, 1.0, 10.0, 1.0),
+                   (10.0, -5.0, 10.0, 1.0), (8.0, -5.0, 8.0, -1.0), (8.0, -5.0, 10.0, -5.0)}
+    assert s.range_along([9.0, 0.0], -math.pi / 2) == pytest.approx(5.0)
+    assert s.inside([9.0, -4.0]) and not s.inside([7.0, -2.0])
