@@ -9,6 +9,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
+from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -25,6 +26,7 @@ QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, durability=Du
 INPUT_REASONS: tuple[str, ...] = ("no_camera_info", "bad_encoding", "bad_camera_info", "estimator_error")
 CHANNELS = {"rgb8": 3, "mono8": 1}
 KEEP_STAMPS = 64
+CAMERA_INFO_WAIT_S = 0.5
 
 
 def stamp_ns(stamp) -> int:
@@ -75,6 +77,10 @@ class VpAttitudeNode(Node):
         self.create_subscription(CameraInfo, "/fisheye/camera_info", self._on_camera_info, QOS)
         self.create_subscription(Odometry, "/odom", self._on_odom, QOS)
         self.create_subscription(Image, "/fisheye/image_raw", self._on_image, QOS)
+        self.pending: Image | None = None
+        self.pending_timer = self.create_timer(CAMERA_INFO_WAIT_S, self._process_pending,
+                                               clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.pending_timer.cancel()
 
     def _on_set_parameters(self, changed) -> SetParametersResult:
         known = {n: p.value for p in changed if (n := p.name) in VpParams.__dataclass_fields__}
@@ -91,7 +97,16 @@ class VpAttitudeNode(Node):
             self.get_logger().warning(f"ignoring CameraInfo: {exc}")
             self.counts["bad_camera_info"] += 1
             return
-        remember(self.models, stamp_ns(msg.header.stamp), model)
+        t_ns = stamp_ns(msg.header.stamp)
+        remember(self.models, t_ns, model)
+        if self.pending is not None and stamp_ns(self.pending.header.stamp) == t_ns:
+            self._process_pending()
+
+    def _process_pending(self) -> None:
+        """The held image, with its own CameraInfo if it came, else the latest (or none)."""
+        msg, self.pending = self.pending, None
+        self.pending_timer.cancel()
+        self._estimate(msg)
 
     def _on_odom(self, msg: Odometry) -> None:
         q = msg.pose.pose.orientation
@@ -99,6 +114,16 @@ class VpAttitudeNode(Node):
         remember(self.odom, stamp_ns(msg.header.stamp), camera_from_base(R_world_base))
 
     def _on_image(self, msg: Image) -> None:
+        """Image and CameraInfo come on two topics in either order: an image whose CameraInfo has
+        not come yet waits for it (at most `CAMERA_INFO_WAIT_S`, or until the next image)."""
+        if self.pending is not None:
+            self._process_pending()
+        if stamp_ns(msg.header.stamp) in self.models:
+            return self._estimate(msg)
+        self.pending = msg
+        self.pending_timer.reset()
+
+    def _estimate(self, msg: Image) -> None:
         t_ns = stamp_ns(msg.header.stamp)
         model = lookup(self.models, t_ns)
         if model is None:
