@@ -19,6 +19,7 @@ import copy
 import dataclasses
 import itertools
 import json
+import multiprocessing
 import os
 import sys
 from concurrent.futures import ProcessPoolExecutor
@@ -161,7 +162,8 @@ def tune(frames: list[Frame], base: VpParams, settings: dict[str, list], jobs: i
     for i, combo in enumerate(combos):
         key = tuple(sorted((k, v) for k, v in combo.items() if k in PLANE_STAGE_FIELDS))
         by_plane_stage.setdefault(key, []).append(i)
-    with ProcessPoolExecutor(jobs) if jobs > 1 else contextlib.nullcontext() as pool:
+    pool = ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context("forkserver")) if jobs > 1 else None
+    with pool or contextlib.nullcontext():
         for key, members in by_plane_stage.items():
             planes = plane_stage(frames, base.replace(**dict(key)), pool)
             for i in members:

@@ -1,0 +1,118 @@
+"""Offline tuning on the fixture bag, its bad inputs, and live replay = offline estimates."""
+import json
+import shutil
+import time
+
+import numpy as np
+import pytest
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import PoseStamped
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from scipy.spatial.transform import Rotation
+
+from conftest import REPO
+from setpoint_planner.bag import RunBag
+from setpoint_planner.bag_player import BagPlayer
+from vp_attitude.node import VpAttitudeNode
+from vp_attitude.params import VpParams
+from vp_attitude.tune import load_frames, main, plane_stage, replay
+
+FIXTURE = REPO / "bags" / "fixtures" / "test_turn_320x240"
+QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
+
+
+def test_tuner_finds_the_middle_band(tmp_path, capsys):
+    assert main([str(FIXTURE), "--json", str(tmp_path / "t.json"), "--plot", str(tmp_path / "t.png"), "--jobs", "2"]) == 0
+    out = json.loads((tmp_path / "t.json").read_text())
+    rows = {r["params"]["vp_threshold"]: r for r in out["rows"]}
+    assert sorted(rows) == [0.0005, 0.05, 0.1, 0.15, 0.22, 0.3, 0.6]
+    frames = len(load_frames(FIXTURE))
+    assert all(r["frames"] == frames and 0 <= r["accepted"] <= frames for r in rows.values())
+    best = out["best"]["params"]["vp_threshold"]
+    assert 0.05 <= best <= 0.3
+    lowest = rows[best]["failure_rate"]
+    assert lowest <= 0.1
+    assert rows[0.6]["failure_rate"] > lowest + 0.2          # too large: lines go to the wrong direction
+    assert rows[0.0005]["failure_rate"] > lowest             # too small: too few lines per direction
+    assert rows[best]["median_error_deg"] < 1.0
+    assert (tmp_path / "t.png").stat().st_size > 10_000
+    assert (tmp_path / "t_classification.png").stat().st_size > 10_000
+    printed = capsys.readouterr().out
+    assert "| vp_threshold |" in printed and f"best: vp_threshold={best}" in printed
+
+
+def test_tuner_grid_over_two_parameters(tmp_path):
+    assert main([str(FIXTURE), "--set", "vp_threshold=0.05,0.1", "--set", "min_planes_per_direction=2,3",
+                 "--json", str(tmp_path / "t.json"), "--jobs", "1"]) == 0
+    rows = json.loads((tmp_path / "t.json").read_text())["rows"]
+    assert [tuple(r["params"].values()) for r in rows] == [(0.05, 2), (0.05, 3), (0.1, 2), (0.1, 3)]
+
+
+def bag_with(tmp_path, topics):
+    """A bag holding one message of each given contract topic (serialised by rosbags)."""
+    from rosbags.typesys import Stores, get_typestore
+    ts = get_typestore(Stores.ROS2_JAZZY)
+    bag = RunBag(tmp_path / "partial")
+    header = ts.types["std_msgs/msg/Header"](stamp=ts.types["builtin_interfaces/msg/Time"](sec=0, nanosec=0),
+                                             frame_id="world")
+    for topic in topics:
+        if topic == "/clock":
+            msg = ts.types["rosgraph_msgs/msg/Clock"](clock=header.stamp)
+        else:
+            msg = ts.types["sensor_msgs/msg/Image"](header=header, height=2, width=2, encoding="rgb8",
+                                                    is_bigendian=0, step=6, data=np.zeros(12, np.uint8))
+        bag.write(topic, ts.serialize_cdr(msg, bag.connections[topic].msgtype))
+    bag.close()
+    return tmp_path / "partial"
+
+
+def test_bad_bags_are_clear_errors(tmp_path, capsys):
+    assert main([str(tmp_path / "nope")]) == 1
+    assert "no metadata.yaml" in capsys.readouterr().err
+    assert main([str(bag_with(tmp_path, ["/clock"]))]) == 1
+    assert "no /fisheye/image_raw messages" in capsys.readouterr().err
+    shutil.rmtree(tmp_path / "partial")
+    assert main([str(bag_with(tmp_path, ["/fisheye/image_raw"]))]) == 1
+    assert "no /ground_truth/odom messages" in capsys.readouterr().err
+    cut = tmp_path / "cut"
+    shutil.copytree(FIXTURE, cut)
+    mcap = cut / f"{FIXTURE.name}.mcap"
+    mcap.write_bytes(mcap.read_bytes()[: mcap.stat().st_size // 2])
+    assert main([str(cut)]) == 1
+    assert "unreadable or truncated" in capsys.readouterr().err
+    assert main([str(FIXTURE), "--set", "nonsense=1"]) == 1
+    assert "not a vp_attitude parameter" in capsys.readouterr().err
+
+
+def test_live_replay_gives_the_offline_estimates(ros):
+    ctx, executor, nodes = ros
+    frames = load_frames(FIXTURE)
+    params = VpParams.load()
+    offline = replay(frames, plane_stage(frames, params, None), params)
+
+    import rclpy
+    vision = VpAttitudeNode(context=ctx, parameter_overrides=[Parameter("use_sim_time", value=True)])
+    sink = rclpy.create_node("sink", context=ctx)
+    poses, statuses = {}, []
+    stamp = lambda h: h.stamp.sec * 10**9 + h.stamp.nanosec
+    sink.create_subscription(PoseStamped, "/vp_attitude/pose", lambda m: poses.update({stamp(m.header): m}), QOS)
+    sink.create_subscription(DiagnosticArray, "/vp_attitude/status", lambda m: statuses.append(stamp(m.header)), QOS)
+    player = BagPlayer(FIXTURE, topics=["/clock", "/odom", "/fisheye/camera_info", "/fisheye/image_raw"],
+                       rate=0.0, wait_for="/vp_attitude/status", context=ctx)
+    for node in (vision, sink, player):
+        executor.add_node(node)
+        nodes.append(node)
+    deadline = time.monotonic() + 10
+    while player.count_subscribers("/fisheye/image_raw") < 1 and time.monotonic() < deadline:
+        executor.spin_once(timeout_sec=0.05)
+    player.play(executor)
+    player.spin_for(executor, 0.5)
+
+    assert statuses == [f.stamp_ns for f in frames] and player.reply_timeouts == 0
+    accepted = {f.stamp_ns: r for f, r in zip(frames, offline) if r.accepted}
+    assert sorted(poses) == sorted(accepted)
+    for t, result in accepted.items():
+        q = poses[t].pose.orientation
+        live = Rotation.from_quat([q.x, q.y, q.z, q.w]).as_matrix()
+        np.testing.assert_allclose(live, result.R_cam_world, atol=1e-9)
