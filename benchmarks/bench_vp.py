@@ -2,25 +2,30 @@
 
 Runs estimate_attitude on the labelled renders in src/vp_attitude/test/data/
 (frames.json) a few times each, one core, and prints per-stage and total medians.
-Last line: `ms_per_frame X` (median over all runs).
+Last line: `ms_per_frame X` (median wall-clock time over all runs).
 
     source scripts/env.sh && python benchmarks/bench_vp.py [--repeat 5]
 """
 from __future__ import annotations
 
-import argparse
-import json
-import time
-from pathlib import Path
+import os
 
-import cv2
-import numpy as np
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # one core: before NumPy loads its BLAS
+os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-from fisheye_render.camera import FisheyeModel
-from vp_attitude.edges import detect_edges, to_gray
-from vp_attitude.estimator import estimate_attitude, frame_rng
-from vp_attitude.great_circles import extract_planes
-from vp_attitude.params import VpParams
+import argparse  # noqa: E402
+import json  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import cv2  # noqa: E402
+import numpy as np  # noqa: E402
+
+from fisheye_render.camera import FisheyeModel  # noqa: E402
+from vp_attitude.edges import detect_edges, to_gray  # noqa: E402
+from vp_attitude.estimator import estimate_attitude, frame_rng  # noqa: E402
+from vp_attitude.great_circles import extract_planes  # noqa: E402
+from vp_attitude.params import VpParams  # noqa: E402
 
 DATA = Path(__file__).resolve().parent.parent / "src" / "vp_attitude" / "test" / "data"
 
@@ -40,7 +45,7 @@ def main() -> None:
         for f in meta["frames"]
     ]
     estimate_attitude(frames[0][0], model, frames[0][1], params, frame_rng(0, 0))  # warm the ray table
-    total, edges_ms, planes_ms = [], [], []
+    total, cpu, edges_ms, planes_ms = [], [], [], []
     for k, (rgb, R) in enumerate(frames):
         for r in range(args.repeat):
             t0 = time.perf_counter()
@@ -51,13 +56,15 @@ def main() -> None:
             t2 = time.perf_counter()
             edges_ms.append(1e3 * (t1 - t0))
             planes_ms.append(1e3 * (t2 - t1))
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             estimate_attitude(rgb, model, R, params, frame_rng(0, k))
             total.append(1e3 * (time.perf_counter() - t0))
+            cpu.append(1e3 * (time.process_time() - c0))
     print(f"images {len(frames)} x {args.repeat} runs, {model.width}x{model.height}")
     print(f"edges_ms median {np.median(edges_ms):.2f}")
     print(f"great_circles_ms median {np.median(planes_ms):.2f}")
     print(f"total_ms median {np.median(total):.2f} p90 {np.percentile(total, 90):.2f} max {np.max(total):.2f}")
+    print(f"cpu_ms median {np.median(cpu):.2f} (process CPU time: less sensitive to a busy machine)")
     print(f"ms_per_frame {np.median(total):.2f}")
 
 
