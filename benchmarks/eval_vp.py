@@ -3,7 +3,8 @@
 Poses: height 0.8-2.2 m, roll and pitch within +-12 deg, any yaw, anywhere in the
 corridors with 0.35 m wall clearance, a third of them within 4 m of the turn. Each frame
 is rendered with fisheye_render's Renderer (the render_node's defaults) and estimated with
-a prior = truth tilted by Gaussian noise (--prior-noise-deg per axis, like /odom).
+a prior = truth tilted by Gaussian noise (--prior-noise-deg per axis; in flight the prior is the
+previous estimate carried forward by /odom, good to a few tenths of a degree).
 Failure = rejected, or error > 5 deg. Prints per-scene and overall figures.
 
     source scripts/env.sh
@@ -123,7 +124,8 @@ def main() -> None:
     ap.add_argument("--scenes", default="two_corridors,straight_70m", help="comma-separated scene names or YAML paths")
     ap.add_argument("--frames", type=int, default=50, help="frames per scene")
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--prior-noise-deg", type=float, default=2.0)
+    ap.add_argument("--size", nargs=2, type=int, default=[640, 480], metavar=("W", "H"), help="image size to render")
+    ap.add_argument("--prior-noise-deg", type=float, default=1.0)
     ap.add_argument("--save", type=Path, help="write the renders and frames.json here")
     ap.add_argument("--load", type=Path, help="evaluate a saved set instead of rendering")
     ap.add_argument("--set", nargs="*", default=[], metavar="NAME=VALUE", help="estimator parameter overrides")
@@ -132,7 +134,7 @@ def main() -> None:
     if args.load is not None:
         model, records = load_set(args.load)
     else:
-        model = FisheyeModel.default()
+        model = FisheyeModel.default(*args.size)
         if args.save is not None:
             args.save.mkdir(parents=True, exist_ok=True)
         records = render_set(args.scenes.split(","), args.frames, args.seed, model, args.save)

@@ -161,18 +161,15 @@ def attitude_from_planes(
 
 
 def _orthogonality_error_deg(normals: np.ndarray, labels: np.ndarray, R: np.ndarray, min_planes: int) -> float:
-    """Largest |angle - 90 deg| between independent SVD refits of the well-supported directions."""
-    refits = [
-        refit_direction(normals[labels == j]) for j in range(3) if (labels == j).sum() >= max(2, min_planes)
-    ]
-    if len(refits) < 2:
+    """|angle - 90 deg| between independent SVD refits of the two best-supported directions.
+
+    (A third direction with only a few planes has a poorly conditioned refit; it is implied.)"""
+    counts = np.bincount(labels[labels >= 0], minlength=3)
+    best = [j for j in np.argsort(-counts, kind="stable")[:2] if counts[j] >= max(2, min_planes)]
+    if len(best) < 2:
         return math.nan
-    errs = [
-        abs(90.0 - math.degrees(math.acos(min(1.0, abs(float(a @ b))))))
-        for i, a in enumerate(refits)
-        for b in refits[i + 1 :]
-    ]
-    return max(errs)
+    a, b = (refit_direction(normals[labels == j]) for j in best)
+    return abs(90.0 - math.degrees(math.acos(min(1.0, abs(float(a @ b))))))
 
 
 def draw_debug(image: np.ndarray, model: FisheyeModel, result: VpResult) -> np.ndarray:
