@@ -95,3 +95,19 @@ def test_estimate_cli(tmp_path, capsys) -> None:
     assert cv2.imread(str(tmp_path / "dbg.png")).shape == (480, 640, 3)
     with pytest.raises(SystemExit):
         estimate_main([str(tmp_path / "missing.png"), "--camera-info", str(tmp_path / "cam.yaml")])
+
+
+def test_labels_stay_right_through_a_90_degree_turn() -> None:
+    """Frames every 15 deg of yaw from 0 to 90 (a left turn); prior from the predictor with an /odom
+    that has a constant 5 deg yaw error: every estimate is accepted and equals the truth, labels included."""
+    bias = Rotation.from_euler("z", 5.0, degrees=True).as_matrix()
+    pred = AttitudePredictor()
+    for k, yaw in enumerate(np.radians(np.arange(0.0, 91.0, 15.0))):
+        R = camera_rotation(np.radians(3.0), np.radians(-4.0), yaw)
+        R_odom = R @ bias
+        img = render_lines(MODEL, R, np.array([20.0, 0.3, 1.4]), SEGMENTS)
+        res = estimate_attitude(img, MODEL, pred.predict(R_odom), PARAMS, frame_rng(0, k))
+        pred.update(res.accepted, res.R_cam_world, R_odom, PARAMS.reinit_after_rejections)
+        assert res.accepted, (k, res.reason)
+        assert rotation_angle_deg(res.R_cam_world, R) < 0.5
+    assert res.R_cam_world[0, 0] > 0.99  # facing +y after the turn: world +x is the camera's +x
