@@ -1,13 +1,7 @@
-"""Shared fixtures of the integration tests: a ROS context per test, the repo's scripts."""
-from pathlib import Path
-
+"""Shared fixture of the integration tests: a ROS context per test."""
 import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
-
-REPO = Path(__file__).resolve().parents[1]
-RUN_NODE = REPO / "scripts" / "run_node.sh"
-
 
 @pytest.fixture
 def ros():

@@ -2,6 +2,7 @@
 import json
 import shutil
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,14 +12,13 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from scipy.spatial.transform import Rotation
 
-from conftest import REPO
 from setpoint_planner.bag import RunBag
 from setpoint_planner.bag_player import BagPlayer
 from vp_attitude.node import VpAttitudeNode
 from vp_attitude.params import VpParams
 from vp_attitude.tune import load_frames, main, plane_stage, replay
 
-FIXTURE = REPO / "bags" / "fixtures" / "test_turn_320x240"
+FIXTURE = Path(__file__).resolve().parents[1] / "bags" / "fixtures" / "test_turn_320x240"
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 
 
