@@ -1,6 +1,7 @@
 """render_node: renders the true camera pose at every vision instant of /ground_truth/odom."""
 from __future__ import annotations
 
+import struct
 import sys
 from pathlib import Path
 
@@ -12,6 +13,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import CameraInfo, Image
 
 from .camera import FisheyeModel
@@ -48,13 +50,16 @@ class RenderNode(Node):
         self.image_pub = self.create_publisher(Image, "/fisheye/image_raw", QOS)
         self.info_pub = self.create_publisher(CameraInfo, "/fisheye/camera_info", QOS)
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", QOS)
-        self.create_subscription(Odometry, "/ground_truth/odom", self.on_odom, QOS)
+        self.create_subscription(Odometry, "/ground_truth/odom", self.on_odom, QOS, raw=True)
         self.get_logger().info(f"rendering scene {p['scene']!r} at {p['width']}x{p['height']}, period {p['period']} s")
 
-    def on_odom(self, msg: Odometry) -> None:
-        stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+    def on_odom(self, raw: bytes) -> None:
+        """Only vision instants are decoded: the rest of the 100 Hz stream costs a stamp read (CDR)."""
+        sec, nanosec = struct.unpack_from("<iI", raw, 4)
+        stamp_ns = sec * 1_000_000_000 + nanosec
         if not self.frames.wants(stamp_ns):
             return
+        msg = deserialize_message(raw, Odometry)
         pos, q = msg.pose.pose.position, msg.pose.pose.orientation
         result = self.frames.render(stamp_ns, (pos.x, pos.y, pos.z), (q.x, q.y, q.z, q.w))
         if result.image is not None:

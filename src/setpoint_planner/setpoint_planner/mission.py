@@ -16,7 +16,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import rclpy
@@ -24,11 +24,14 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 
+from setpoint_planner.bag import cdr_stamp_ns
 from setpoint_planner.run_report import write_report
 
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 EXIT_OK, EXIT_CRASH, EXIT_DIED = 0, 1, 2
+PATH_SAMPLE_S = 0.1
 
 
 @dataclass
@@ -43,7 +46,7 @@ class Progress:
     crashed: bool = False
     first_wall: float | None = None
     last_xyz: tuple[float, float, float] | None = None
-    notes: list[str] = field(default_factory=list)
+    last_sample_s: float = 0.0
 
 
 class MonitorNode(Node):
@@ -52,19 +55,24 @@ class MonitorNode(Node):
     def __init__(self, progress: Progress) -> None:
         super().__init__("mission_monitor")
         self.progress = progress
-        self.create_subscription(Odometry, "/ground_truth/odom", self.on_odom, QOS)
+        self.create_subscription(Odometry, "/ground_truth/odom", self.on_odom, QOS, raw=True)
         self.create_subscription(DiagnosticArray, "/vp_attitude/status", self.on_status, QOS)
         self.create_subscription(DiagnosticArray, "/diagnostics", self.on_diagnostics, QOS)
 
-    def on_odom(self, msg: Odometry) -> None:
+    def on_odom(self, raw: bytes) -> None:
+        """Sim time from every message's stamp; the path (for the progress line) sampled every
+        `PATH_SAMPLE_S` of sim time, so the 100 Hz stream is not decoded (summary.json has the exact one)."""
         p = self.progress
         if p.first_wall is None:
             p.first_wall = time.monotonic()
-        xyz = (msg.pose.pose.position.x, msg.pose.pose.position.y, msg.pose.pose.position.z)
+        p.sim_time_s = cdr_stamp_ns(raw) * 1e-9
+        if p.last_xyz is not None and p.sim_time_s - p.last_sample_s < PATH_SAMPLE_S:
+            return
+        position = deserialize_message(raw, Odometry).pose.pose.position
+        xyz = (position.x, position.y, position.z)
         if p.last_xyz is not None:
             p.distance_m += math.dist(xyz, p.last_xyz)
-        p.last_xyz = xyz
-        p.sim_time_s = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        p.last_xyz, p.last_sample_s = xyz, p.sim_time_s
 
     def on_status(self, msg: DiagnosticArray) -> None:
         self.progress.frames += 1
@@ -96,8 +104,9 @@ def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path, monitor: Nod
         ("vp_attitude_node", "vp_attitude", {**sim}),
         ("render_node", "fisheye_render", {**sim, "scene": args.scene, "period": args.vision_period,
                                            "width": width, "height": height}),
+        # Each node has its own executor here: the simulator may publish 10 periods per callback.
         ("dynamics_node", "quad_dynamics", {"scene": args.scene, "vision_period_s": args.vision_period,
-                                            "seed": args.seed}),
+                                            "seed": args.seed, "max_periods_per_callback": 10}),
     ]
     for exe, _, values in nodes:
         values.update(args.param.get(exe, {}))

@@ -13,6 +13,7 @@ from nav_msgs.msg import Odometry
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import Range
 
@@ -49,25 +50,26 @@ class PlannerNode(Node):
             step_m=p["step_m"], altitude_m=p["altitude_m"], turn_distance_m=p["turn_distance_m"],
             stop_distance_m=p["stop_distance_m"], turn=scene.turn, turn_offset_m=scene.width / 2,
             align_deg=p["align_deg"]))
-        self.odom: Odometry | None = None
-        self.range_front = float("inf")
+        self.odom_raw: bytes | None = None
+        self.range_raw: bytes | None = None
         self.poses: dict[int, np.ndarray] = {}
         self.awaiting_pose: set[int] = set()
         self.answered: set[int] = set()
         self.setpoint_pub = self.create_publisher(PoseStamped, "/setpoint", QOS)
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", QOS)
-        self.create_subscription(Odometry, "/odom", self.on_odom, QOS)
-        self.create_subscription(Range, "/range/front", self.on_range, QOS)
+        # 100 Hz streams, of which only the sample at each vision instant is used: kept serialised.
+        self.create_subscription(Odometry, "/odom", self.on_odom, QOS, raw=True)
+        self.create_subscription(Range, "/range/front", self.on_range, QOS, raw=True)
         self.create_subscription(PoseStamped, "/vp_attitude/pose", self.on_pose, QOS)
         self.create_subscription(DiagnosticArray, "/vp_attitude/status", self.on_status, QOS)
         self.create_subscription(DiagnosticArray, "/diagnostics", self.on_diagnostics, QOS)
         self.get_logger().info(f"planner on scene '{scene.name}' (turn {scene.turn}), step {p['step_m']} m")
 
-    def on_odom(self, msg: Odometry) -> None:
-        self.odom = msg
+    def on_odom(self, raw: bytes) -> None:
+        self.odom_raw = raw
 
-    def on_range(self, msg: Range) -> None:
-        self.range_front = msg.range
+    def on_range(self, raw: bytes) -> None:
+        self.range_raw = raw
 
     def on_pose(self, msg: PoseStamped) -> None:
         t = stamp_ns(msg.header.stamp)
@@ -97,17 +99,18 @@ class PlannerNode(Node):
         t = stamp_ns(stamp)
         if t in self.answered:
             return
-        if self.odom is None:
+        if self.odom_raw is None:
             self.get_logger().warning("no /odom yet: cannot answer this vision instant")
             return
         self.answered.add(t)
         self.poses = {k: v for k, v in self.poses.items() if k > t}
-        pose = self.odom.pose.pose
+        pose = deserialize_message(self.odom_raw, Odometry).pose.pose
+        range_front = deserialize_message(self.range_raw, Range).range if self.range_raw else float("inf")
         position = np.array([pose.position.x, pose.position.y, pose.position.z])
         was_complete = self.planner.phase is Phase.COMPLETE
         was_first = self.planner.phase is Phase.FIRST_CORRIDOR
         sp = self.planner.advance_setpoint(position, quaternion_matrix(pose.orientation), R_BASE_CAM,
-                                           R_cam_world, self.range_front)
+                                           R_cam_world, range_front)
         msg = PoseStamped()
         msg.header.stamp = stamp
         msg.header.frame_id = "world"
@@ -116,7 +119,7 @@ class PlannerNode(Node):
         msg.pose.orientation.w = float(np.cos(sp.yaw / 2))
         self.setpoint_pub.publish(msg)
         if was_first and self.planner.phase is not Phase.FIRST_CORRIDOR:
-            self.get_logger().info(f"turn taken at range {self.range_front:.2f} m, position {np.round(position, 2)}")
+            self.get_logger().info(f"turn taken at range {range_front:.2f} m, position {np.round(position, 2)}")
         if not was_complete and self.planner.phase is Phase.COMPLETE:
             self.get_logger().info(f"mission complete at position {np.round(position, 2)}")
         self.publish_diagnostics(stamp)

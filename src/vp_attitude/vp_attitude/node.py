@@ -1,6 +1,7 @@
 """vp_attitude_node: ROS wiring around the estimator core (topics: INTERFACES.md)."""
 from __future__ import annotations
 
+import struct
 from collections import Counter, OrderedDict
 
 import numpy as np
@@ -13,6 +14,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import CameraInfo, Image
 
@@ -67,7 +69,7 @@ class VpAttitudeNode(Node):
         self.params = VpParams.from_dict({n: self.get_parameter(n).value for n in load_parameter_dict()})
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.models: OrderedDict[int, FisheyeModel] = OrderedDict()
-        self.odom: OrderedDict[int, np.ndarray] = OrderedDict()
+        self.odom: OrderedDict[int, bytes] = OrderedDict()
         self.predictor = AttitudePredictor()
         self.counts: Counter[str] = Counter()
         self.pub_pose = self.create_publisher(PoseStamped, "/vp_attitude/pose", QOS)
@@ -75,7 +77,7 @@ class VpAttitudeNode(Node):
         self.pub_debug = self.create_publisher(Image, "/vp_attitude/debug_image", QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", QOS)
         self.create_subscription(CameraInfo, "/fisheye/camera_info", self._on_camera_info, QOS)
-        self.create_subscription(Odometry, "/odom", self._on_odom, QOS)
+        self.create_subscription(Odometry, "/odom", self._on_odom, QOS, raw=True)
         self.create_subscription(Image, "/fisheye/image_raw", self._on_image, QOS)
         self.pending: Image | None = None
         self.pending_timer = self.create_timer(CAMERA_INFO_WAIT_S, self._process_pending,
@@ -108,10 +110,18 @@ class VpAttitudeNode(Node):
         self.pending_timer.cancel()
         self._estimate(msg)
 
-    def _on_odom(self, msg: Odometry) -> None:
-        q = msg.pose.pose.orientation
-        R_world_base = Rotation.from_quat([q.x, q.y, q.z, q.w]).as_matrix()
-        remember(self.odom, stamp_ns(msg.header.stamp), camera_from_base(R_world_base))
+    def _on_odom(self, raw: bytes) -> None:
+        """Kept serialised (100 Hz): only the sample an image looks up is decoded."""
+        sec, nanosec = struct.unpack_from("<iI", raw, 4)
+        remember(self.odom, sec * 1_000_000_000 + nanosec, raw)
+
+    def _odom_attitude(self, t_ns: int) -> np.ndarray | None:
+        """/odom's attitude at t_ns (else the latest) composed with the camera mount."""
+        raw = lookup(self.odom, t_ns)
+        if raw is None:
+            return None
+        q = deserialize_message(raw, Odometry).pose.pose.orientation
+        return camera_from_base(Rotation.from_quat([q.x, q.y, q.z, q.w]).as_matrix())
 
     def _on_image(self, msg: Image) -> None:
         """Image and CameraInfo come on two topics in either order: an image whose CameraInfo has
@@ -138,7 +148,7 @@ class VpAttitudeNode(Node):
             image = image_array(msg)
         except ValueError as exc:
             return self._reject_input(msg, "size_mismatch", str(exc))
-        R_odom = lookup(self.odom, t_ns)
+        R_odom = self._odom_attitude(t_ns)
         prior = self.predictor.predict(R_odom)
         try:
             result = estimate_attitude(image, model, prior, self.params, frame_rng(self.params.seed, t_ns))
