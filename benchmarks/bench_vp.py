@@ -41,7 +41,10 @@ def main() -> None:
     model = FisheyeModel.from_camera_info(info["width"], info["height"], info["k"], info["distortion_model"], info["d"])
     params = VpParams.load()
     frames = [
-        (cv2.cvtColor(cv2.imread(str(args.data / f["file"])), cv2.COLOR_BGR2RGB), np.asarray(f["R_cam_world"]).reshape(3, 3))
+        (
+            cv2.cvtColor(cv2.imread(str(args.data / f["file"])), cv2.COLOR_BGR2RGB),
+            np.asarray(f["R_cam_world"]).reshape(3, 3),
+        )
         for f in meta["frames"]
     ]
     estimate_attitude(frames[0][0], model, frames[0][1], params, frame_rng(0, 0))  # warm the ray table

@@ -73,7 +73,8 @@ def render_set(scenes: list[str], frames: int, seed: int, model: FisheyeModel, s
                     cv2.imwrite(str(save / rec["file"]), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
                 records.append(rec)
     if save is not None:
-        meta = dict(camera_info=model.camera_info_fields(), frames=[{k: v for k, v in r.items() if k != "rgb"} for r in records])
+        frames = [{k: v for k, v in r.items() if k != "rgb"} for r in records]
+        meta = dict(camera_info=model.camera_info_fields(), frames=frames)
         (save / "frames.json").write_text(json.dumps(meta, indent=1))
     return records
 

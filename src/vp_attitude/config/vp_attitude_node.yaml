@@ -6,6 +6,7 @@ vp_attitude_node:
     blur_kernel: 3                   # Gaussian blur before Canny, odd pixels (0 or 1: none)
     canny_low: 10.0                  # Canny hysteresis thresholds (L2 gradient)
     canny_high: 25.0
+    canny_reference_level: 200.0     # thresholds hold at this 99th-percentile grey; darker images scale them down
     rim_margin_px: 8.0               # edges closer than this to the image circle's rim are dropped
     junction_angle_deg: 30.0         # an edge pixel next to one oriented this differently is a junction: cut
     min_component_pixels: 20         # smallest connected edge component kept

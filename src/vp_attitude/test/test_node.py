@@ -36,14 +36,18 @@ class Harness:
         self.pub_odom = self.peer.create_publisher(Odometry, "/odom", QOS)
         self.pub_image = self.peer.create_publisher(Image, "/fisheye/image_raw", QOS)
         self.received: list[tuple[str, object]] = []
-        self.peer.create_subscription(PoseStamped, "/vp_attitude/pose", lambda m: self.received.append(("pose", m)), QOS)
+        self.peer.create_subscription(
+            PoseStamped, "/vp_attitude/pose", lambda m: self.received.append(("pose", m)), QOS
+        )
         self.peer.create_subscription(
             DiagnosticArray, "/vp_attitude/status", lambda m: self.received.append(("status", m)), QOS
         )
         self.executor = SingleThreadedExecutor(context=self.ctx)
         self.executor.add_node(self.node)
         self.executor.add_node(self.peer)
-        self._wait(lambda: self.pub_image.get_subscription_count() > 0 and self.node.pub_status.get_subscription_count() > 0)
+        self._wait(
+            lambda: self.pub_image.get_subscription_count() > 0 and self.node.pub_status.get_subscription_count() > 0
+        )
 
     def _wait(self, done, timeout: float = 10.0) -> None:
         deadline = time.monotonic() + timeout

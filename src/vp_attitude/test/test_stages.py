@@ -116,7 +116,8 @@ def test_order_rotation_signed_permutation() -> None:
     for seed in range(20):
         R = Rotation.random(random_state=seed).as_matrix()
         D = R[:, rng.permutation(3)] * rng.choice([-1.0, 1.0], 3)
-        prior = Rotation.from_rotvec(np.radians(30.0) * Rotation.random(random_state=seed + 100).apply([1, 0, 0])).as_matrix() @ R
+        axis = Rotation.random(random_state=seed + 100).apply([1, 0, 0])
+        prior = Rotation.from_rotvec(np.radians(30.0) * axis).as_matrix() @ R
         out = order_rotation(D, prior)
         assert rotation_angle_deg(out, R) < 1e-9
         assert abs(np.linalg.det(out) - 1.0) < 1e-12

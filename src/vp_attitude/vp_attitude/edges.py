@@ -56,15 +56,29 @@ def to_gray(image: np.ndarray) -> np.ndarray:
     raise ValueError(f"image must be (H, W) or (H, W, 3), got shape {image.shape}")
 
 
+def bright_level(gray: np.ndarray, mask: np.ndarray) -> float:
+    """The 99th-percentile grey level inside the mask (a contrast reference robust to small highlights)."""
+    hist = cv2.calcHist([gray], [0], mask, [256], [0, 256]).ravel()
+    total = hist.sum()
+    if total == 0:
+        return 0.0
+    return float(np.searchsorted(np.cumsum(hist), 0.99 * total))
+
+
 def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> EdgePixels:
-    """Canny edges inside the image circle, split at junctions, in components, lifted to the sphere."""
+    """Canny edges inside the image circle, split at junctions, in components, lifted to the sphere.
+
+    The Canny thresholds hold for images whose bright level (99th percentile) reaches
+    `canny_reference_level`; darker images get proportionally lower ones (gradients scale with light)."""
     if params.blur_kernel > 1:
         k = params.blur_kernel | 1
         gray = cv2.GaussianBlur(gray, (k, k), 0)
+    mask = rim_mask(model, params.rim_margin_px)
+    scale = min(1.0, bright_level(gray, mask) / params.canny_reference_level)
     dx = cv2.Sobel(gray, cv2.CV_16S, 1, 0, ksize=3)
     dy = cv2.Sobel(gray, cv2.CV_16S, 0, 1, ksize=3)
-    edges = cv2.Canny(dx, dy, params.canny_low, params.canny_high, L2gradient=True)
-    edges = cv2.bitwise_and(edges, rim_mask(model, params.rim_margin_px))
+    edges = cv2.Canny(dx, dy, scale * params.canny_low, scale * params.canny_high, L2gradient=True)
+    edges = cv2.bitwise_and(edges, mask)
     found = cv2.findNonZero(edges)
     uv = np.zeros((0, 2), np.int32) if found is None else found.reshape(-1, 2)
     flat = uv[:, 1] * model.width + uv[:, 0]

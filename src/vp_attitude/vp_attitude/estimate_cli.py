@@ -26,7 +26,9 @@ def load_camera_info(path: str) -> FisheyeModel:
                 data["image_width"], data["image_height"], data["camera_matrix"]["data"],
                 data["distortion_model"], data["distortion_coefficients"]["data"],
             )
-        return FisheyeModel.from_camera_info(data["width"], data["height"], data["k"], data["distortion_model"], data["d"])
+        return FisheyeModel.from_camera_info(
+            data["width"], data["height"], data["k"], data["distortion_model"], data["d"]
+        )
     except (KeyError, TypeError) as exc:
         raise ValueError(f"{path}: not a camera calibration / CameraInfo YAML ({exc})") from exc
 

@@ -64,7 +64,8 @@ def frame_rng(seed: int, stamp_ns: int) -> np.random.Generator:
 
 
 PLANE_STAGE_FIELDS: frozenset[str] = frozenset({
-    "blur_kernel", "canny_low", "canny_high", "rim_margin_px", "min_component_pixels", "junction_angle_deg",
+    "blur_kernel", "canny_low", "canny_high", "canny_reference_level", "rim_margin_px", "min_component_pixels",
+    "junction_angle_deg",
     "plane_hypotheses", "plane_score_points", "plane_inlier_deg", "gradient_tolerance_deg",
     "min_pair_separation_deg", "max_planes_per_component", "min_plane_pixels", "min_plane_length_deg",
     "min_image_level", "seed",

@@ -49,6 +49,7 @@ class VpParams:
     blur_kernel: int
     canny_low: float
     canny_high: float
+    canny_reference_level: float
     rim_margin_px: float
     junction_angle_deg: float
     min_component_pixels: int

@@ -37,7 +37,9 @@ class AttitudePredictor:
             return self._estimate
         return R_odom @ self._odom_at_estimate.T @ self._estimate
 
-    def update(self, accepted: bool, R_cam_world: np.ndarray | None, R_odom: np.ndarray | None, reinit_after: int) -> None:
+    def update(
+        self, accepted: bool, R_cam_world: np.ndarray | None, R_odom: np.ndarray | None, reinit_after: int
+    ) -> None:
         """Record a frame's outcome."""
         if accepted:
             self._estimate, self._odom_at_estimate = R_cam_world, R_odom
