@@ -104,8 +104,10 @@ class CorridorPlanner:
         """
         c = self.counters
         c.updates += 1
+        heading = float(np.arctan2(R_world_base[1, 0], R_world_base[0, 0]))
         if self.setpoint is None:
             self.setpoint = np.array([position[0], position[1], self.params.altitude_m])
+            self.yaw = heading
         if R_cam_world_est is not None:
             c.accepted += 1
             self.R_world_corridor = corridor_rotation(R_world_base, R_base_cam, R_cam_world_est)
@@ -121,7 +123,6 @@ class CorridorPlanner:
             self._take_turn(position, range_front)
             return self._current()
         if not self.aligned:
-            heading = np.arctan2(R_world_base[1, 0], R_world_base[0, 0])
             if abs(np.angle(np.exp(1j * (heading - self.yaw)))) > np.radians(self.params.align_deg):
                 return self._current()
             self.aligned = True

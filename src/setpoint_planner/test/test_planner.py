@@ -62,10 +62,12 @@ def test_rejected_frame_reuses_the_last_accepted_corridor_rotation():
     assert planner.counters.fallbacks == 1 and planner.counters.accepted == 1
 
 
-def test_no_vision_yet_holds_position():
+def test_no_vision_yet_holds_position_and_heading():
     planner = CorridorPlanner(params())
-    sp = planner.advance_setpoint(np.array([1.0, 0.2, 1.5]), np.eye(3), R_BASE_CAM, None, 30.0)
+    R_wb = Rotation.from_euler("z", 0.4).as_matrix()
+    sp = planner.advance_setpoint(np.array([1.0, 0.2, 1.4]), R_wb, R_BASE_CAM, None, 30.0)
     np.testing.assert_allclose(sp.position, [1.0, 0.2, 1.5])
+    assert sp.yaw == pytest.approx(0.4)
     assert planner.counters.held_without_vision == 1
 
 
