@@ -86,7 +86,7 @@ def test_estimate_cli(tmp_path, capsys) -> None:
     (tmp_path / "cam.yaml").write_text(yaml.safe_dump(MODEL.calibration_yaml()))
     code = estimate_main(
         [str(tmp_path / "frame.png"), "--camera-info", str(tmp_path / "cam.yaml"),
-         "--prior-rpy", "3", "-5", "23", "--debug", str(tmp_path / "dbg.png")]
+         "--prior-rpy", "0", "0", "40", "--debug", str(tmp_path / "dbg.png")]
     )
     out = capsys.readouterr().out
     assert code == 0 and "result: accepted" in out

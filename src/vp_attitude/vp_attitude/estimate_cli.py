@@ -16,6 +16,10 @@ from .params import VpParams
 from .prediction import camera_from_base
 
 
+JUMP_FREE_DEG = 45.0
+"""The CLI's prior is a rough guess: any labelling within 45 deg of it is the nearest one."""
+
+
 def load_camera_info(path: str) -> FisheyeModel:
     """A camera_calibration_parsers YAML (image_width, camera_matrix, ...) or CameraInfo fields (width, k, d, ...)."""
     with open(path, encoding="utf-8") as fh:
@@ -46,7 +50,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("image", help="fisheye image (PNG/JPEG, colour or grey)")
     ap.add_argument("--camera-info", required=True, help="calibration YAML (equidistant model)")
     ap.add_argument("--prior-rpy", nargs=3, type=float, default=[0.0, 0.0, 0.0], metavar=("R", "P", "Y"),
-                    help="predicted vehicle roll pitch yaw in degrees (labels the directions; default level, yaw 0)")
+                    help="predicted vehicle roll pitch yaw in degrees, only to label the directions: it must be within "
+                         "45 deg of the truth (default level, yaw 0); the node's jump check is not applied")
     ap.add_argument("--params", help="params YAML with a vp_attitude_node section (default: the installed one)")
     ap.add_argument("--debug", metavar="PATH.png", help="write the debug image here")
     args = ap.parse_args(argv)
@@ -56,7 +61,7 @@ def main(argv: list[str] | None = None) -> int:
         ap.error(f"cannot read image {args.image}")
     try:
         model = load_camera_info(args.camera_info)
-        params = VpParams.load(args.params)
+        params = VpParams.load(args.params).replace(max_jump_deg=JUMP_FREE_DEG)
     except (OSError, ValueError) as exc:
         ap.error(str(exc))
     rgb = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
