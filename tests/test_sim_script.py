@@ -47,7 +47,7 @@ def test_a_node_that_dies_exits_2(tmp_path):
     for line in proc.stdout:
         if m := re.search(r"started vp_attitude_node \(pid (\d+)\)", line):
             pid = int(m.group(1))
-        if pid and line.startswith("[sim] scene"):
+        if line.startswith("[sim] started dynamics_node"):  # the chain is up: the flight begins
             break
     assert pid is not None
     time.sleep(3.0)

@@ -192,14 +192,14 @@ def run(args: argparse.Namespace) -> int:
     progress = Progress()
     rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
     monitor = MonitorNode(progress)
+    print(f"[sim] scene {args.scene}, seed {args.seed}, {args.resolution}, vision every {args.vision_period} s, "
+          f"up to {args.duration} s of sim time; bag {bag}", flush=True)
     children = start_nodes(args, bag, log_dir, monitor)
     interrupted = False
     signal.signal(signal.SIGTERM, _interrupt)
     tty = sys.stdout.isatty()
     last_print = 0.0
     died: list[Child] = []
-    print(f"[sim] scene {args.scene}, seed {args.seed}, {args.resolution}, vision every {args.vision_period} s, "
-          f"up to {args.duration} s of sim time; bag {bag}", flush=True)
     try:
         while True:
             rclpy.spin_once(monitor, timeout_sec=0.05)
@@ -226,7 +226,13 @@ def run(args: argparse.Namespace) -> int:
     if not bag.exists():
         print(f"[sim] no bag was written; node logs in {target}", file=sys.stderr)
         return EXIT_DIED
-    summary = write_report(bag, args.scene, wall_time_s=wall_time, seed=args.seed, interrupted=interrupted)
+    try:
+        summary = write_report(bag, args.scene, wall_time_s=wall_time, seed=args.seed, interrupted=interrupted)
+    except ValueError as e:
+        for c in died:
+            print(f"[sim] {c.name} exited with code {c.proc.returncode}; log {target / c.log.name}", file=sys.stderr)
+        print(f"[sim] no summary: {e}", file=sys.stderr)
+        return EXIT_DIED
     crashed = summary["crashed"] = summary["crashed"] or progress.crashed
     dead = [c for c in died if not (crashed and c.name == "dynamics_node" and c.proc.returncode == EXIT_CRASH)]
     summary["processes_died"] = [c.name for c in dead]
