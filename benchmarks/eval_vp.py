@@ -32,7 +32,9 @@ from vp_attitude.rotation import rotation_angle_deg
 FAIL_DEG = 5.0
 
 
-def flight_pose(scene: Scene, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+def flight_pose(
+    scene: Scene, rng: np.random.Generator, tilt_deg: float = 12.0, heights: tuple[float, float] = (0.8, 2.2)
+) -> tuple[np.ndarray, np.ndarray]:
     """(R_world_base, p_world_base) of a random flight-like pose inside the scene."""
     while True:
         i = int(rng.integers(len(scene.corridors)))
@@ -46,12 +48,14 @@ def flight_pose(scene: Scene, rng: np.random.Generator) -> tuple[np.ndarray, np.
         xy = c.start + a * c.direction + b * c.perp
         if scene.inside(xy) and scene.wall_clearance(xy) > 0.35:
             break
-    roll, pitch = np.radians(rng.uniform(-12.0, 12.0, 2))
+    roll, pitch = np.radians(rng.uniform(-tilt_deg, tilt_deg, 2))
     R_world_base = Rotation.from_euler("ZYX", [rng.uniform(-np.pi, np.pi), pitch, roll]).as_matrix()
-    return R_world_base, np.array([xy[0], xy[1], rng.uniform(0.8, 2.2)])
+    return R_world_base, np.array([xy[0], xy[1], rng.uniform(*heights)])
 
 
-def render_set(scenes: list[str], frames: int, seed: int, model: FisheyeModel, save: Path | None) -> list[dict]:
+def render_set(
+    scenes: list[str], frames: int, seed: int, model: FisheyeModel, save: Path | None, **pose_kw
+) -> list[dict]:
     """Render `frames` poses per scene; returns frame records (with the image under 'rgb')."""
     records = []
     for name in scenes:
@@ -59,7 +63,7 @@ def render_set(scenes: list[str], frames: int, seed: int, model: FisheyeModel, s
         rng = np.random.default_rng([seed, len(records)])
         with Renderer(scene, model) as renderer:
             for k in range(frames):
-                R_world_base, p = flight_pose(scene, rng)
+                R_world_base, p = flight_pose(scene, rng, **pose_kw)
                 rgb, _ = render_with_retry(renderer, R_world_base, p)
                 rec = dict(
                     file=f"{scene.name}_{k:03d}.png",
@@ -127,6 +131,8 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--size", nargs=2, type=int, default=[640, 480], metavar=("W", "H"), help="image size to render")
     ap.add_argument("--prior-noise-deg", type=float, default=1.0)
+    ap.add_argument("--tilt-deg", type=float, default=12.0, help="roll and pitch uniform within +-this (stress: 20)")
+    ap.add_argument("--heights", nargs=2, type=float, default=[0.8, 2.2], metavar=("MIN", "MAX"))
     ap.add_argument("--save", type=Path, help="write the renders and frames.json here")
     ap.add_argument("--load", type=Path, help="evaluate a saved set instead of rendering")
     ap.add_argument("--set", nargs="*", default=[], metavar="NAME=VALUE", help="estimator parameter overrides")
@@ -138,7 +144,10 @@ def main() -> None:
         model = FisheyeModel.default(*args.size)
         if args.save is not None:
             args.save.mkdir(parents=True, exist_ok=True)
-        records = render_set(args.scenes.split(","), args.frames, args.seed, model, args.save)
+        records = render_set(
+            args.scenes.split(","), args.frames, args.seed, model, args.save,
+            tilt_deg=args.tilt_deg, heights=tuple(args.heights),
+        )
     evaluate(records, model, params, args.prior_noise_deg, args.seed)
 
 
