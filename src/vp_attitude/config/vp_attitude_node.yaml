@@ -28,7 +28,7 @@ vp_attitude_node:
     refine_threshold: 0.02           # inlier |n . v| for the joint least-squares refit
     # 5. Acceptance.
     min_planes_per_direction: 3      # on each of the two best-supported directions
-    max_orthogonality_error_deg: 5.0 # independent refits of the two best-supported directions vs 90 deg
+    max_orthogonality_error_deg: 5.0 # refits of the two best-supported directions vs 90 deg (if both have 2 x min planes)
     max_fit_rms_deg: 0.6             # RMS of asin(n . v) over the refit's inliers
     max_jump_deg: 8.0                # estimate vs predicted attitude
     reinit_after_rejections: 5       # consecutive rejections after which the prediction restarts from /odom

@@ -152,7 +152,7 @@ def attitude_from_planes(
     )
     if sorted(per_dir)[1] < params.min_planes_per_direction:
         return done("weak_directions", **found)
-    if not found["orthogonality_deg"] <= params.max_orthogonality_error_deg:
+    if found["orthogonality_deg"] > params.max_orthogonality_error_deg:
         return done("not_orthogonal", **found)
     if not found["fit_rms_deg"] <= params.max_fit_rms_deg:
         return done("poor_fit", **found)
@@ -162,11 +162,11 @@ def attitude_from_planes(
 
 
 def _orthogonality_error_deg(normals: np.ndarray, labels: np.ndarray, R: np.ndarray, min_planes: int) -> float:
-    """|angle - 90 deg| between independent SVD refits of the two best-supported directions.
-
-    (A third direction with only a few planes has a poorly conditioned refit; it is implied.)"""
+    """|angle - 90 deg| between independent SVD refits of the two best-supported directions, or NaN
+    (not judged) unless both have at least 2 * min_planes planes: a refit from a few planes is too
+    poorly conditioned to judge (the joint refit still uses them)."""
     counts = np.bincount(labels[labels >= 0], minlength=3)
-    best = [j for j in np.argsort(-counts, kind="stable")[:2] if counts[j] >= max(2, min_planes)]
+    best = [j for j in np.argsort(-counts, kind="stable")[:2] if counts[j] >= 2 * max(2, min_planes)]
     if len(best) < 2:
         return math.nan
     a, b = (refit_direction(normals[labels == j]) for j in best)
