@@ -42,11 +42,18 @@ class Harness:
         self.peer.create_subscription(
             DiagnosticArray, "/vp_attitude/status", lambda m: self.received.append(("status", m)), QOS
         )
+        self.peer.create_subscription(
+            Image, "/vp_attitude/debug_image", lambda m: self.received.append(("debug", m)), QOS
+        )
+        self.peer.create_subscription(DiagnosticArray, "/diagnostics", lambda m: self.received.append(("diag", m)), QOS)
         self.executor = SingleThreadedExecutor(context=self.ctx)
         self.executor.add_node(self.node)
         self.executor.add_node(self.peer)
         self._wait(
-            lambda: self.pub_image.get_subscription_count() > 0 and self.node.pub_status.get_subscription_count() > 0
+            lambda: min(
+                p.get_subscription_count()
+                for p in (self.pub_image, self.node.pub_status, self.node.pub_debug, self.node.pub_diag)
+            ) > 0
         )
 
     def _wait(self, done, timeout: float = 10.0) -> None:
@@ -66,7 +73,13 @@ class Harness:
         start = len(self.received)
         self.pub_image.publish(image)
         self._wait(lambda: any(k == "status" and m.header.stamp == stamp for k, m in self.received[start:]))
-        return self.received[start:]
+        return [(k, m) for k, m in self.received[start:] if k in ("pose", "status")]
+
+    def wait_for(self, kind: str):
+        """The next message of a kind ("debug", "diag") after those already consumed."""
+        self._wait(lambda: any(k == kind for k, _ in self.received))
+        i = next(i for i, (k, _) in enumerate(self.received) if k == kind)
+        return self.received.pop(i)[1]
 
     def close(self) -> None:
         self.executor.shutdown()
@@ -165,3 +178,18 @@ def test_parameters_change_at_run_time(harness: Harness) -> None:
     assert harness.node.set_parameters([Parameter("max_fit_rms_deg", value=0.6)])[0].successful
     got = harness.frame(2, image_msg(GRAY))
     assert status_of(got)[1] == "accepted"
+
+
+def test_debug_image_and_counters(harness: Harness) -> None:
+    harness.frame(1, image_msg(GRAY))
+    debug = harness.wait_for("debug")
+    assert (debug.width, debug.height, debug.encoding) == (MODEL.width, MODEL.height, "rgb8")
+    rgb = np.frombuffer(debug.data, np.uint8).reshape(debug.height, debug.width, 3)
+    assert (rgb == [255, 40, 40]).all(axis=2).sum() > 100  # world-x lines in red
+    harness.frame(2, image_msg(np.zeros_like(GRAY)))
+    counters = {}
+    while counters.get("frames") != "2":
+        diag = harness.wait_for("diag")
+        counters = {kv.key: kv.value for kv in diag.status[0].values}
+    assert counters["accepted"] == "1" and counters["rejected"] == "1" and counters["rejected_black_image"] == "1"
+    assert counters["rejected_jump"] == "0" and diag.status[0].name == "vp_attitude_node: counters"
