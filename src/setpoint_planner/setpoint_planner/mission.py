@@ -32,6 +32,7 @@ from setpoint_planner.run_report import write_report
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 EXIT_OK, EXIT_CRASH, EXIT_DIED = 0, 1, 2
 PATH_SAMPLE_S = 0.1
+SETTLE_S = 1.0
 
 
 @dataclass
@@ -149,9 +150,14 @@ def params_file(pkg: str, exe: str) -> str:
     return os.path.join(get_package_share_directory(pkg), "config", f"{exe}.yaml")
 
 
-def stop(children: list[Child], timeout_s: float = 15.0) -> None:
-    """SIGINT every node (recorder last), then SIGKILL whatever is still there."""
-    for group in (children[1:], children[:1]):
+def stop(children: list[Child], monitor: Node, timeout_s: float = 15.0) -> None:
+    """SIGINT the simulator (the source of all traffic), let what is in flight arrive
+    (`SETTLE_S`: a node that exits drops the reliable samples not yet acknowledged), then the
+    other nodes, the recorder last; SIGKILL whatever is still there after `timeout_s`."""
+    simulator = [c for c in children if c.name == "dynamics_node"]
+    recorder = [c for c in children if c.name == "recorder_node"]
+    others = [c for c in children if c not in simulator + recorder]
+    for group in (simulator, others, recorder):
         for c in group:
             if c.proc.poll() is None:
                 c.proc.send_signal(signal.SIGINT)
@@ -162,6 +168,8 @@ def stop(children: list[Child], timeout_s: float = 15.0) -> None:
             except subprocess.TimeoutExpired:
                 c.proc.kill()
                 c.proc.wait()
+        if group is simulator:
+            drain(monitor, SETTLE_S)
 
 
 def drain(node: Node, seconds: float) -> None:
@@ -218,7 +226,7 @@ def run(args: argparse.Namespace) -> int:
     wall_time = time.monotonic() - progress.first_wall if progress.first_wall else 0.0
     if tty:
         print()
-    stop(children)
+    stop(children, monitor)
     monitor.destroy_node()
     rclpy.try_shutdown()
     target = bag / "logs" if bag.exists() else bag.with_name(bag.name + "-logs")
