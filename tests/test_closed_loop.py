@@ -2,7 +2,6 @@
 import time
 from collections import Counter
 
-import numpy as np
 import pytest
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy

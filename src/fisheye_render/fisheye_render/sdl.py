@@ -204,7 +204,7 @@ def _textures(scene: Scene) -> str:
         f"#declare T_knob = texture {{ pigment {{ {rgb('knob')} }} finish {{ ambient 0.2 diffuse 0.5 "
         "specular 0.8 roughness 0.01 metallic } }\n",
         f"#declare T_window = texture {{ pigment {{ {rgb('window')} }} finish {{ ambient 0 diffuse 0 emission 1 }} }}\n",
-        f"#declare T_fixture = texture {{ pigment {{ rgb 1 }} finish {{ ambient 0 diffuse 0 emission 1 }} }}\n",
+        "#declare T_fixture = texture { pigment { rgb 1 } finish { ambient 0 diffuse 0 emission 1 } }\n",
         "#declare T_floor = texture { pigment { checker "
         f"{rgb('floor')}, {rgb('floor')} * 0.8 translate <0.01, 0.01, 0.01> scale {FLOOR_TILE} }} "
         "finish { ambient 0.22 diffuse 0.7 specular 0.15 roughness 0.05 } }\n",

@@ -2,18 +2,15 @@
 across the whole image circle including rays beyond 90 deg; this also measures
 POV-Ray's principal point ((W-1)/2, (H-1)/2)."""
 import math
-import shutil
 import subprocess
 
 import cv2
 import numpy as np
-import pytest
 from scipy.spatial.transform import Rotation
 
 from fisheye_render.camera import FisheyeModel, R_world_cam, p_world_cam
 from fisheye_render.sdl import camera_sdl, pov
 
-pytestmark = pytest.mark.skipif(shutil.which("povray") is None, reason="povray not installed")
 
 MARKER_DISTANCE = 2.0
 MARKER_ANGLE = math.radians(0.9)

@@ -1,15 +1,12 @@
 """render_frame CLI: one PNG and its CameraInfo in the camera_calibration_parsers layout."""
-import shutil
 
 import cv2
-import pytest
 import yaml
 
 from fisheye_render.camera import FisheyeModel
 from fisheye_render.render_frame import main
 
 
-@pytest.mark.skipif(shutil.which("povray") is None, reason="povray not installed")
 def test_writes_the_image_and_its_camera_info(tmp_path):
     png, info = tmp_path / "out" / "f.png", tmp_path / "f.yaml"
     code = main(["--xyz", "2", "0", "1.5", "--rpy", "2", "-3", "10", "-o", str(png), "--camera-info", str(info),

@@ -1,6 +1,5 @@
 """render_node in-process: renders only vision instants, with the odom stamp; 640x480 rgb8
 with the image circle where CameraInfo puts it; faults reported on /diagnostics."""
-import shutil
 import time
 
 import numpy as np
@@ -18,7 +17,6 @@ from fisheye_render.node import QOS, RenderNode, main
 from fisheye_render.renderer import PovrayMissing
 from fake_povray import fake_povray
 
-HAVE_POVRAY = shutil.which("povray") is not None
 
 
 class Harness:
@@ -78,7 +76,6 @@ def _ns(stamp) -> int:
     return stamp.sec * 1_000_000_000 + stamp.nanosec
 
 
-@pytest.mark.skipif(not HAVE_POVRAY, reason="povray not installed")
 def test_renders_vision_instants_with_the_odom_stamp(harness_factory):
     h = harness_factory()
     for stamp in (500_000_000, 1_000_000_000, 1_000_000_000, 1_250_000_000):

@@ -1,7 +1,6 @@
 """Renderer: the corridor looks like the scene; faults (missing, timeout, corrupt, wrong size)."""
 import math
 import os
-import shutil
 import time
 
 import numpy as np
@@ -13,7 +12,6 @@ from fisheye_render.renderer import PovrayMissing, RenderError, Renderer, render
 from fisheye_render.scene import load_scene
 from fake_povray import fake_povray
 
-HAVE_POVRAY = shutil.which("povray") is not None
 
 
 def _mean_rgb(image: np.ndarray, model: FisheyeModel, ray: np.ndarray, half: int = 3) -> np.ndarray:
@@ -21,7 +19,6 @@ def _mean_rgb(image: np.ndarray, model: FisheyeModel, ray: np.ndarray, half: int
     return image[v - half:v + half + 1, u - half:u + half + 1].reshape(-1, 3).mean(axis=0)
 
 
-@pytest.mark.skipif(not HAVE_POVRAY, reason="povray not installed")
 def test_render_looks_like_the_scene():
     scene = load_scene("test_turn")
     model = FisheyeModel.default(320, 240)
@@ -81,7 +78,6 @@ class BrokenSdlRenderer(Renderer):
         return "#version 3.7;\nbogus_object { }\n"
 
 
-@pytest.mark.skipif(not HAVE_POVRAY, reason="povray not installed")
 def test_povray_error_is_reported_with_its_message():
     with BrokenSdlRenderer(load_scene("test_turn"), FisheyeModel.default(64, 48), timeout_s=10.0) as r:
         with pytest.raises(RenderError, match="exited with code .*Parse Error"):
@@ -93,7 +89,6 @@ def _cpu_s(pid: int) -> float:
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
-@pytest.mark.skipif(not HAVE_POVRAY, reason="povray not installed")
 def test_idle_povray_does_not_busy_wait():
     with Renderer(load_scene("test_turn"), FisheyeModel.default(64, 48)) as r:
         r.render(np.eye(3), [2.0, 0.0, 1.2])
