@@ -45,14 +45,9 @@ def dominant_direction(
         return None, none
     k = min(ransac_iterations(confidence, inlier_ratio), max_iterations)
     pairs = rng.integers(0, n, size=(k, 2))
-    v = np.cross(normals[pairs[:, 0]], normals[pairs[:, 1]])
-    v_norm = np.linalg.norm(v, axis=1)
-    ok = v_norm > math.sin(math.radians(min_separation_deg))
-    if not ok.any():
+    best = _most_voted(normals, np.cross(normals[pairs[:, 0]], normals[pairs[:, 1]]), threshold, min_separation_deg)
+    if best is None:
         return None, none
-    v = v[ok] / v_norm[ok, None]
-    votes = (np.abs(normals @ v.T) < threshold).sum(axis=0)
-    best = v[np.argmax(votes)]
     return _refit(normals, best, threshold)
 
 
@@ -60,18 +55,24 @@ def orthogonal_direction(
     normals: np.ndarray, first: np.ndarray, threshold: float, min_separation_deg: float
 ) -> tuple[np.ndarray | None, np.ndarray]:
     """Best direction orthogonal to `first`: every normal n gives v = first x n (exhaustive)."""
-    none = np.zeros(len(normals), dtype=bool)
-    v = np.cross(first, normals)
-    v_norm = np.linalg.norm(v, axis=1)
-    ok = v_norm > math.sin(math.radians(min_separation_deg))
-    if not ok.any():
-        return None, none
-    v = v[ok] / v_norm[ok, None]
-    votes = (np.abs(normals @ v.T) < threshold).sum(axis=0)
-    best = v[np.argmax(votes)]
+    best = _most_voted(normals, np.cross(first, normals), threshold, min_separation_deg)
+    if best is None:
+        return None, np.zeros(len(normals), dtype=bool)
     v2, inl = _refit(normals, best, threshold)
     v2 = v2 - (v2 @ first) * first
     return v2 / np.linalg.norm(v2), inl
+
+
+def _most_voted(normals: np.ndarray, v: np.ndarray, threshold: float, min_separation_deg: float) -> np.ndarray | None:
+    """Of the candidate directions v = n_a x n_b (eq. 3.1), the unit one most normals vote for
+    (|n . v| < threshold, eq. 3.2); near-parallel pairs (short v) are discarded."""
+    v_norm = np.linalg.norm(v, axis=1)
+    ok = v_norm > math.sin(math.radians(min_separation_deg))
+    if not ok.any():
+        return None
+    v = v[ok] / v_norm[ok, None]
+    votes = (np.abs(normals @ v.T) < threshold).sum(axis=0)
+    return v[np.argmax(votes)]
 
 
 def _refit(normals: np.ndarray, v: np.ndarray, threshold: float) -> tuple[np.ndarray, np.ndarray]:
