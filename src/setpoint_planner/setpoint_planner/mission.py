@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import rclpy
+from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
@@ -95,26 +96,36 @@ class Child:
     log: Path
 
 
-def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path, monitor: Node) -> list[Child]:
-    """Recorder first; dynamics (the clock and the lockstep) last, once the chain is up."""
+# Start order: the recorder first; the simulator (the clock and the lockstep) last.
+NODES = (("recorder_node", "setpoint_planner"), ("planner_node", "setpoint_planner"),
+         ("vp_attitude_node", "vp_attitude"), ("render_node", "fisheye_render"), ("dynamics_node", "quad_dynamics"))
+
+
+def run_parameters(args: argparse.Namespace, bag: Path) -> dict[str, dict]:
+    """Each node's parameters for this run (its params file holds the rest), then --param."""
     width, height = (int(v) for v in args.resolution.lower().split("x"))
     sim = {"use_sim_time": "true"}
-    nodes = [
-        ("recorder_node", "setpoint_planner", {**sim, "bag_path": bag}),
-        ("planner_node", "setpoint_planner", {**sim, "scene": args.scene}),
-        ("vp_attitude_node", "vp_attitude", {**sim}),
-        ("render_node", "fisheye_render", {**sim, "scene": args.scene, "period": args.vision_period,
-                                           "width": width, "height": height}),
+    values = {
+        "recorder_node": {**sim, "bag_path": bag},
+        "planner_node": {**sim, "scene": args.scene},
+        "vp_attitude_node": {**sim},
+        "render_node": {**sim, "scene": args.scene, "period": args.vision_period, "width": width, "height": height},
         # Each node has its own executor here: the simulator may publish 10 periods per callback.
-        ("dynamics_node", "quad_dynamics", {"scene": args.scene, "vision_period_s": args.vision_period,
-                                            "seed": args.seed, "max_periods_per_callback": 10}),
-    ]
-    for exe, _, values in nodes:
-        values.update(args.param.get(exe, {}))
+        "dynamics_node": {"scene": args.scene, "vision_period_s": args.vision_period, "seed": args.seed,
+                          "max_periods_per_callback": 10},
+    }
+    for exe, extra in args.param.items():
+        values[exe].update(extra)
+    return values
+
+
+def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path, monitor: Node) -> list[Child]:
+    """Every node through run_node.sh; the simulator once the vision chain is up."""
+    values = run_parameters(args, bag)
     children = []
-    for exe, pkg, values in nodes:
+    for exe, pkg in NODES:
         # Node-scoped, or the params file's node-scoped value would win over a plain -p.
-        overrides = [a for k, v in values.items() for a in ("-p", f"{exe}:{k}:={v}")]
+        overrides = [a for k, v in values[exe].items() for a in ("-p", f"{exe}:{k}:={v}")]
         if exe == "dynamics_node":
             wait_for_chain(monitor, children, args.startup_timeout)
         log = log_dir / f"{exe}.log"
@@ -146,7 +157,7 @@ def wait_for_chain(monitor: Node, children: list[Child], timeout_s: float) -> No
 
 
 def params_file(pkg: str, exe: str) -> str:
-    from ament_index_python.packages import get_package_share_directory
+    """The node's installed config/<exe>.yaml."""
     return os.path.join(get_package_share_directory(pkg), "config", f"{exe}.yaml")
 
 
@@ -255,17 +266,15 @@ def run(args: argparse.Namespace) -> int:
     return EXIT_DIED if dead else EXIT_OK
 
 
-NODES = ("recorder_node", "planner_node", "vp_attitude_node", "render_node", "dynamics_node")
-
-
 def parse_params(items: list[str]) -> dict[str, dict[str, str]]:
     """NODE:NAME:=VALUE overrides, by node."""
     out: dict[str, dict[str, str]] = {}
     for item in items:
         exe, _, rest = item.partition(":")
         name, sep, value = rest.partition(":=")
-        if not sep or not name or exe not in NODES:
-            raise argparse.ArgumentTypeError(f"--param {item!r}: expected NODE:NAME:=VALUE, NODE one of {NODES}")
+        names = [n for n, _ in NODES]
+        if not sep or not name or exe not in names:
+            raise argparse.ArgumentTypeError(f"--param {item!r}: expected NODE:NAME:=VALUE, NODE one of {names}")
         out.setdefault(exe, {})[name] = value
     return out
 
