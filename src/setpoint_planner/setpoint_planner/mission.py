@@ -280,18 +280,19 @@ def parse_params(items: list[str]) -> dict[str, dict[str, str]]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="sim.sh", description="Fly the corridor mission and record it.")
-    parser.add_argument("--scene", default="two_corridors")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--duration", type=float, default=150.0, help="sim seconds (default 150, as the seed)")
-    parser.add_argument("--vision-period", type=float, default=1.0)
-    parser.add_argument("--resolution", default="640x480")
-    parser.add_argument("--out", default="bags")
-    parser.add_argument("--name", default="", help="run folder name (default: date-time, scene, seed)")
+    parser = argparse.ArgumentParser(prog="sim.sh", description="Fly the corridor mission and record it.",
+                                     formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    parser.add_argument("--scene", default="two_corridors", help="scene name or path (fisheye_render scene file)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the simulator's measurement noise")
+    parser.add_argument("--duration", type=float, default=150.0, help="sim seconds at most, as the seed")
+    parser.add_argument("--vision-period", type=float, default=1.0, help="sim seconds between vision instants")
+    parser.add_argument("--resolution", default="640x480", help="fisheye image WxH")
+    parser.add_argument("--out", default="bags", help="folder of the run folders")
+    parser.add_argument("--name", default="", help="run folder name; empty: <date>-<time>_<scene>_seed<N>")
     parser.add_argument("--param", action="append", default=[], metavar="NODE:NAME:=VALUE",
                         help="override one node parameter, e.g. planner_node:step_m:=0.5 (repeatable)")
     parser.add_argument("--startup-timeout", type=float, default=60.0, help="wall seconds for the nodes to come up")
-    parser.add_argument("--run-node", required=True, help="path of scripts/run_node.sh")
+    parser.add_argument("--run-node", required=True, help=argparse.SUPPRESS)  # sim.sh passes scripts/run_node.sh
     args = parser.parse_args(argv)
     try:
         args.param = parse_params(args.param)
