@@ -5,5 +5,6 @@ set +u
 source "$_root/.venv/bin/activate"
 source "$_root/install/setup.bash"
 export RMW_IMPLEMENTATION="${RMW_IMPLEMENTATION:-rmw_fastrtps_cpp}"
+export FASTRTPS_DEFAULT_PROFILES_FILE="${FASTRTPS_DEFAULT_PROFILES_FILE:-$_root/scripts/fastdds.xml}"
 export PYTHONUNBUFFERED=1
 unset _root
