@@ -111,8 +111,10 @@ def run_parameters(args: argparse.Namespace, bag: Path) -> dict[str, dict]:
         "vp_attitude_node": {**sim},
         "render_node": {**sim, "scene": args.scene, "period": args.vision_period, "width": width, "height": height},
         # Each node has its own executor here: the simulator may publish 10 periods per callback.
+        # A new participant's endpoints take a while to match every reader (the recorder has 11)
+        # on a busy machine: a longer settle before t_0 than in-process tests need.
         "dynamics_node": {"scene": args.scene, "vision_period_s": args.vision_period, "seed": args.seed,
-                          "max_periods_per_callback": 10},
+                          "max_periods_per_callback": 10, "startup_settle_s": 3.0},
     }
     for exe, extra in args.param.items():
         values[exe].update(extra)
@@ -245,14 +247,15 @@ def run(args: argparse.Namespace) -> int:
     if not bag.exists():
         print(f"[sim] no bag was written; node logs in {target}", file=sys.stderr)
         return EXIT_DIED
+    crash_logged = any(c.name == "dynamics_node" and "CRASH" in (target / c.log.name).read_text() for c in died)
     try:
         summary = write_report(bag, args.scene, wall_time_s=wall_time, seed=args.seed, interrupted=interrupted)
     except ValueError as e:
-        for c in died:
-            print(f"[sim] {c.name} exited with code {c.proc.returncode}; log {target / c.log.name}", file=sys.stderr)
-        print(f"[sim] no summary: {e}", file=sys.stderr)
-        return EXIT_DIED
-    crashed = summary["crashed"] = summary["crashed"] or progress.crashed
+        print(f"[sim] the bag cannot be summarised: {e}", file=sys.stderr)
+        summary = {"mission_complete": False, "crashed": False, "sim_time_s": progress.sim_time_s,
+                   "wall_time_s": wall_time, "seed": args.seed, "scene": args.scene, "interrupted": interrupted,
+                   "error": str(e)}
+    crashed = summary["crashed"] = summary["crashed"] or progress.crashed or crash_logged
     dead = [c for c in died if not (crashed and c.name == "dynamics_node" and c.proc.returncode == EXIT_CRASH)]
     summary["processes_died"] = [c.name for c in dead]
     (bag / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
