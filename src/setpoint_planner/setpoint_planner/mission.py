@@ -247,18 +247,19 @@ def run(args: argparse.Namespace) -> int:
     if not bag.exists():
         print(f"[sim] no bag was written; node logs in {target}", file=sys.stderr)
         return EXIT_DIED
-    crash_logged = any(c.name == "dynamics_node" and "CRASH" in (target / c.log.name).read_text() for c in died)
+    crashed = progress.crashed or any(
+        c.name == "dynamics_node" and "CRASH" in (target / c.log.name).read_text() for c in died)
+    dead = [c for c in died if not (crashed and c.name == "dynamics_node" and c.proc.returncode == EXIT_CRASH)]
+    extra = dict(wall_time_s=wall_time, seed=args.seed, interrupted=interrupted,
+                 processes_died=[c.name for c in dead])
     try:
-        summary = write_report(bag, args.scene, wall_time_s=wall_time, seed=args.seed, interrupted=interrupted)
+        summary = write_report(bag, args.scene, crashed=crashed, **extra)
     except ValueError as e:
         print(f"[sim] the bag cannot be summarised: {e}", file=sys.stderr)
-        summary = {"mission_complete": False, "crashed": False, "sim_time_s": progress.sim_time_s,
-                   "wall_time_s": wall_time, "seed": args.seed, "scene": args.scene, "interrupted": interrupted,
-                   "error": str(e)}
-    crashed = summary["crashed"] = summary["crashed"] or progress.crashed or crash_logged
-    dead = [c for c in died if not (crashed and c.name == "dynamics_node" and c.proc.returncode == EXIT_CRASH)]
-    summary["processes_died"] = [c.name for c in dead]
-    (bag / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+        summary = {"mission_complete": False, "crashed": crashed, "sim_time_s": progress.sim_time_s,
+                   "scene": args.scene, "error": str(e), **extra}
+        (bag / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    crashed = summary["crashed"]
     for c in dead:
         print(f"[sim] {c.name} died (exit {c.proc.returncode}); last lines of {target / c.log.name}:", file=sys.stderr)
         print("".join((target / c.log.name).read_text().splitlines(keepends=True)[-15:]), file=sys.stderr)

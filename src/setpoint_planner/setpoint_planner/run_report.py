@@ -103,13 +103,14 @@ def attitude_errors_deg(run: RunData) -> tuple[np.ndarray, np.ndarray]:
     return run.pose_t[ok], np.degrees(Rotation.from_matrix(delta).magnitude()) if ok.any() else np.zeros(0)
 
 
-def summarize(run: RunData, scene: Scene, **extra) -> dict:
-    """The summary.json fields of issue 5 (plus whatever the caller adds: wall time, seed, ...)."""
+def summarize(run: RunData, scene: Scene, crashed: bool = False, **extra) -> dict:
+    """The summary.json fields of issue 5 (plus whatever the caller adds: wall time, seed, ...);
+    `crashed`: a crash seen outside the bag (the simulator's log or exit)."""
     xy = run.position[:, :2]
     _, err = attitude_errors_deg(run)
     summary = {
         "mission_complete": run.mission_complete,
-        "crashed": run.crashed,
+        "crashed": run.crashed or crashed,
         "sim_time_s": float(run.t[-1]),
         "render_time_s": run.render_wall_s,
         "distance_flown_m": float(np.linalg.norm(np.diff(run.position, axis=0), axis=1).sum()),
@@ -176,12 +177,12 @@ def plot_errors(run: RunData, scene: Scene, path: Path) -> None:
     plt.close(fig)
 
 
-def write_report(bag: Path, scene_name: str, **extra) -> dict:
+def write_report(bag: Path, scene_name: str, crashed: bool = False, **extra) -> dict:
     """summary.json, trajectory.png and errors.png beside the bag's files."""
     bag = Path(bag)
     scene = load_scene(scene_name)
     run = read_run(bag)
-    summary = summarize(run, scene, **extra)
+    summary = summarize(run, scene, crashed, **extra)
     (bag / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     plot_trajectory(run, scene, bag / "trajectory.png")
     plot_errors(run, scene, bag / "errors.png")
