@@ -3,7 +3,8 @@ dynamics_node:
     vehicle_file: quadrotor.yaml   # vehicle parameters and gain sets; a bare name is looked up in this package's config/
     gains: improved                # gain set: original (Corke's sl_quadrotor) or improved
     physics_dt_s: 0.001            # fixed RK4 step (physics and control), s
-    odom_rate_hz: 100.0            # /clock, /odom, /ground_truth/odom, /range/front rate, sim time
+    odom_rate_hz: 100.0            # /odom, /ground_truth/odom, /range/front rate, sim time
+    clock_rate_hz: 10.0            # /clock rate, sim time (a multiple of the odometry period); also at every vision instant
     start_pose: [1.0, 0.0, 1.5, 0.0]   # hover start: x, y, z (m, world) and yaw (rad)
     seed: 0                        # seed of the measurement noise
     noise_position_m: 0.005        # sigma of the position noise seen by the controller and on /odom, m

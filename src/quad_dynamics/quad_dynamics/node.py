@@ -20,7 +20,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock as ClockMsg
@@ -83,11 +83,11 @@ class DynamicsNode(Node):
         self.scene = load_scene(p["scene"])
         self.odom_ns = round(1e9 / p["odom_rate_hz"])
         self.vision_ns = round(p["vision_period_s"] * 1e9)
-        if self.odom_ns % self.sim.dt_ns or self.vision_ns % self.odom_ns:
-            raise ValueError("odometry period must be a multiple of physics_dt_s, vision_period_s of it")
+        self.clock_ns = round(1e9 / p["clock_rate_hz"])
+        if self.odom_ns % self.sim.dt_ns or self.vision_ns % self.odom_ns or self.clock_ns % self.odom_ns:
+            raise ValueError("odometry period must be a multiple of physics_dt_s; vision_period_s and the "
+                             "clock period must be multiples of the odometry period")
         self.steps_per_odom = self.odom_ns // self.sim.dt_ns
-        self.pose_cov = [noise.position**2] * 3 + [noise.attitude**2] * 3
-        self.twist_cov = [noise.velocity**2] * 3 + [noise.rate**2] * 3
         self.counters = {"lockstep_waits": 0, "lockstep_timeouts": 0, "setpoints_accepted": 0,
                          "setpoints_rejected": 0}
         self.crash: Crash | None = None
@@ -102,6 +102,7 @@ class DynamicsNode(Node):
         self.odom_pub = self.create_publisher(Odometry, "/odom", QOS)
         self.range_pub = self.create_publisher(Range, "/range/front", QOS)
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", QOS)
+        self._messages(noise)
         self.create_subscription(PoseStamped, "/setpoint", self.on_setpoint, QOS)
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.step_timer = self.create_timer(p["timer_period_s"], self.on_timer, clock=steady)
@@ -222,15 +223,27 @@ class DynamicsNode(Node):
 
     # --- publishing -----------------------------------------------------------------------------
 
-    def publish_clock(self) -> None:
-        msg = ClockMsg()
-        fill_stamp(msg.clock, self.sim.t_ns)
-        self.clock_pub.publish(msg)
+    def _messages(self, noise: NoiseParams) -> None:
+        """The state messages, built once: each period only fills in what changes."""
+        self.clock_msg = ClockMsg()
+        self.odom_msg = self._odometry_template([noise.position**2] * 3 + [noise.attitude**2] * 3,
+                                                [noise.velocity**2] * 3 + [noise.rate**2] * 3)
+        self.gt_msg = self._odometry_template([0.0] * 6, [0.0] * 6)
+        self.range_msg = Range(radiation_type=Range.INFRARED, field_of_view=float(self.p["range_fov_rad"]),
+                               min_range=float(self.p["range_min_m"]), max_range=float(self.p["range_max_m"]))
+        self.range_msg.header.frame_id = "base_link"
 
-    def odometry(self, s, pose_cov, twist_cov) -> Odometry:
+    @staticmethod
+    def _odometry_template(pose_var: list[float], twist_var: list[float]) -> Odometry:
         msg = Odometry()
-        fill_stamp(msg.header.stamp, self.sim.t_ns)
         msg.header.frame_id, msg.child_frame_id = "world", "base_link"
+        for i in range(6):
+            msg.pose.covariance[7 * i] = pose_var[i]
+            msg.twist.covariance[7 * i] = twist_var[i]
+        return msg
+
+    def _fill_odometry(self, msg: Odometry, s) -> Odometry:
+        fill_stamp(msg.header.stamp, self.sim.t_ns)
         pose, twist = msg.pose.pose, msg.twist.twist
         pose.position.x, pose.position.y, pose.position.z = s[0], s[1], s[2]
         o = pose.orientation
@@ -238,27 +251,23 @@ class DynamicsNode(Node):
         v = QuadrotorSim.body_velocity(s)
         twist.linear.x, twist.linear.y, twist.linear.z = float(v[0]), float(v[1]), float(v[2])
         twist.angular.x, twist.angular.y, twist.angular.z = s[9], s[10], s[11]
-        for i in range(6):
-            msg.pose.covariance[7 * i] = pose_cov[i]
-            msg.twist.covariance[7 * i] = twist_cov[i]
         return msg
 
     def publish_state(self) -> None:
-        """/clock, /odom, /range/front, then /ground_truth/odom (the renderer's trigger) at the current
-        sim time: what the vehicle measures is out before the chain that ends in /setpoint starts."""
-        s = self.sim.state
-        self.publish_clock()
-        self.odom_pub.publish(self.odometry(self.sim.measured, self.pose_cov, self.twist_cov))
-        rng = Range()
-        fill_stamp(rng.header.stamp, self.sim.t_ns)
-        rng.header.frame_id = "base_link"
-        rng.radiation_type = Range.INFRARED
-        rng.field_of_view = float(self.p["range_fov_rad"])
-        rng.min_range, rng.max_range = float(self.p["range_min_m"]), float(self.p["range_max_m"])
+        """/clock (at its own rate and every vision instant), /odom, /range/front, then
+        /ground_truth/odom (the renderer's trigger) at the current sim time: what the vehicle
+        measures is out before the chain that ends in /setpoint starts."""
+        s, t_ns = self.sim.state, self.sim.t_ns
+        if t_ns % self.clock_ns == 0 or t_ns % self.vision_ns == 0:
+            fill_stamp(self.clock_msg.clock, t_ns)
+            self.clock_pub.publish(self.clock_msg)
+        self.odom_pub.publish(self._fill_odometry(self.odom_msg, self.sim.measured))
+        rng = self.range_msg
+        fill_stamp(rng.header.stamp, t_ns)
         d = self.scene.range_along(s[:2], s[3]) if all(math.isfinite(a) for a in s[:4]) else math.inf
         rng.range = d if d <= rng.max_range else math.inf
         self.range_pub.publish(rng)
-        self.gt_pub.publish(self.odometry(s, [0.0] * 6, [0.0] * 6))
+        self.gt_pub.publish(self._fill_odometry(self.gt_msg, s))
 
     def publish_diagnostics(self) -> None:
         s = self.sim.state
@@ -282,14 +291,17 @@ class DynamicsNode(Node):
 def main(args=None) -> None:
     rclpy.init(args=args)
     node = DynamicsNode()
+    # one executor for the whole run: rclpy.spin_once(node) would add and remove the node each call
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
     code = 0
     try:
         while rclpy.ok() and not node.done:
-            rclpy.spin_once(node, timeout_sec=0.1)
+            executor.spin_once(timeout_sec=0.1)
         code = 1 if node.crashed else 0
         linger = time.monotonic() + 0.5  # let the last diagnostics reach reliable subscribers
         while rclpy.ok() and time.monotonic() < linger:
-            rclpy.spin_once(node, timeout_sec=0.05)
+            executor.spin_once(timeout_sec=0.05)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

@@ -116,6 +116,16 @@ def gt_time(planner) -> int:
     return stamp_ns(planner.odom[-1].header.stamp) if planner.odom else -1
 
 
+def test_clock_at_its_rate_and_every_vision_instant(ros):
+    ctx, ex, add = ros
+    planner = add(FakePlanner(ctx))
+    add(dynamics(ctx, clock_rate_hz=4.0))
+    assert spin_until(ex, lambda: gt_time(planner) >= 1_000_000_000)
+    spin_until(ex, lambda: planner.clock_ns and planner.clock_ns[-1] >= 1_000_000_000)
+    expected = sorted({*range(0, 1_000_000_001, 250_000_000), *range(0, 1_000_000_001, VISION_NS)})
+    assert planner.clock_ns[:len(expected)] == expected
+
+
 def test_lockstep_holds_at_t_k_and_resumes(ros):
     ctx, ex, add = ros
     planner = add(FakePlanner(ctx, withhold={2 * VISION_NS}))
@@ -131,6 +141,7 @@ def test_lockstep_holds_at_t_k_and_resumes(ros):
     assert spin_until(ex, lambda: gt_time(planner) >= 4 * VISION_NS)
     times = [stamp_ns(m.header.stamp) for m in planner.odom]
     assert times == list(range(0, times[-1] + 1, 10_000_000))  # every 10 ms, 100 Hz, nothing skipped
+    assert planner.clock_ns == list(range(0, planner.clock_ns[-1] + 1, 100_000_000))  # clock_rate_hz 10
     assert node.counters["lockstep_timeouts"] == 0
     assert node.counters["lockstep_waits"] >= 4
 

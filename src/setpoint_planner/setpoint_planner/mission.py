@@ -22,17 +22,15 @@ from pathlib import Path
 import rclpy
 from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from nav_msgs.msg import Odometry
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.serialization import deserialize_message
 
-from setpoint_planner.bag import cdr_stamp_ns
 from setpoint_planner.run_report import write_report
 
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 EXIT_OK, EXIT_CRASH, EXIT_DIED = 0, 1, 2
-PATH_SAMPLE_S = 0.1
+SIMULATOR_STATUS = "dynamics_node: simulator"
 SETTLE_S = 1.0
 
 
@@ -48,33 +46,36 @@ class Progress:
     crashed: bool = False
     first_wall: float | None = None
     last_xyz: tuple[float, float, float] | None = None
-    last_sample_s: float = 0.0
 
 
 class MonitorNode(Node):
-    """Watches ground truth, vision status and diagnostics for the progress line and the end."""
+    """Watches vision status and diagnostics for the progress line and the end. Sim time and
+    position come from the simulator's status at each vision instant: no 100 Hz stream is read
+    (summary.json has the exact path from the bag)."""
 
     def __init__(self, progress: Progress) -> None:
         super().__init__("mission_monitor")
         self.progress = progress
-        self.create_subscription(Odometry, "/ground_truth/odom", self.on_odom, QOS, raw=True)
         self.create_subscription(DiagnosticArray, "/vp_attitude/status", self.on_status, QOS)
         self.create_subscription(DiagnosticArray, "/diagnostics", self.on_diagnostics, QOS)
+        # One executor for the node's lifetime: rclpy.spin_once(node) adds and removes the node
+        # on every call, which costs more than the callbacks.
+        self.spinner = SingleThreadedExecutor()
+        self.spinner.add_node(self)
 
-    def on_odom(self, raw: bytes) -> None:
-        """Sim time from every message's stamp; the path (for the progress line) sampled every
-        `PATH_SAMPLE_S` of sim time, so the 100 Hz stream is not decoded (summary.json has the exact one)."""
+    def spin_once(self, timeout_s: float) -> None:
+        self.spinner.spin_once(timeout_sec=timeout_s)
+
+    def on_simulator(self, values: dict[str, str]) -> None:
+        """Sim time and the path sampled at the simulator's status (each vision instant)."""
         p = self.progress
         if p.first_wall is None:
             p.first_wall = time.monotonic()
-        p.sim_time_s = cdr_stamp_ns(raw) * 1e-9
-        if p.last_xyz is not None and p.sim_time_s - p.last_sample_s < PATH_SAMPLE_S:
-            return
-        position = deserialize_message(raw, Odometry).pose.pose.position
-        xyz = (position.x, position.y, position.z)
+        p.sim_time_s = float(values["sim_time_s"])
+        xyz = tuple(float(v) for v in values["position"].split(","))
         if p.last_xyz is not None:
             p.distance_m += math.dist(xyz, p.last_xyz)
-        p.last_xyz, p.last_sample_s = xyz, p.sim_time_s
+        p.last_xyz = xyz
 
     def on_status(self, msg: DiagnosticArray) -> None:
         self.progress.frames += 1
@@ -85,8 +86,10 @@ class MonitorNode(Node):
         for s in msg.status:
             if s.name == "planner_node: mission" and s.message == "mission complete":
                 self.progress.mission_complete = True
-            elif s.name.startswith("dynamics_node") and s.level == DiagnosticStatus.ERROR and "crash" in s.message.lower():
-                self.progress.crashed = True
+            elif s.name == SIMULATOR_STATUS:
+                self.on_simulator({kv.key: kv.value for kv in s.values})
+                if s.level == DiagnosticStatus.ERROR and "crash" in s.message.lower():
+                    self.progress.crashed = True
 
 
 @dataclass
@@ -121,7 +124,7 @@ def run_parameters(args: argparse.Namespace, bag: Path) -> dict[str, dict]:
     return values
 
 
-def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path, monitor: Node) -> list[Child]:
+def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path, monitor: MonitorNode) -> list[Child]:
     """Every node through run_node.sh; the simulator once the vision chain is up."""
     values = run_parameters(args, bag)
     children = []
@@ -142,18 +145,18 @@ def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path, monitor: Nod
 
 # (topic, publishers, subscribers) in the graph before the simulator may publish t_0: the
 # monitor and the recorder subscribe too.
-CHAIN = (("/ground_truth/odom", 0, 3), ("/odom", 0, 3), ("/fisheye/image_raw", 1, 2), ("/fisheye/camera_info", 1, 2),
+CHAIN = (("/ground_truth/odom", 0, 2), ("/odom", 0, 3), ("/fisheye/image_raw", 1, 2), ("/fisheye/camera_info", 1, 2),
          ("/vp_attitude/status", 1, 3), ("/setpoint", 1, 1))
 
 
-def wait_for_chain(monitor: Node, children: list[Child], timeout_s: float) -> None:
+def wait_for_chain(monitor: MonitorNode, children: list[Child], timeout_s: float) -> None:
     """Until every node of the lockstep chain is in the graph (or a child died, or the timeout)."""
     deadline = time.monotonic() + timeout_s
     while time.monotonic() < deadline and all(c.proc.poll() is None for c in children):
         if all(monitor.count_publishers(t) >= pubs and monitor.count_subscribers(t) >= subs
                for t, pubs, subs in CHAIN):
             return
-        rclpy.spin_once(monitor, timeout_sec=0.1)
+        monitor.spin_once(0.1)
     print("[sim] warning: the vision chain is not complete in the ROS graph; starting the simulator anyway",
           file=sys.stderr)
 
@@ -163,7 +166,7 @@ def params_file(pkg: str, exe: str) -> str:
     return os.path.join(get_package_share_directory(pkg), "config", f"{exe}.yaml")
 
 
-def stop(children: list[Child], monitor: Node, timeout_s: float = 15.0) -> None:
+def stop(children: list[Child], monitor: MonitorNode, timeout_s: float = 15.0) -> None:
     """SIGINT the simulator (the source of all traffic), let what is in flight arrive
     (`SETTLE_S`: a node that exits drops the reliable samples not yet acknowledged), then the
     other nodes, the recorder last; SIGKILL whatever is still there after `timeout_s`."""
@@ -185,11 +188,11 @@ def stop(children: list[Child], monitor: Node, timeout_s: float = 15.0) -> None:
             drain(monitor, SETTLE_S)
 
 
-def drain(node: Node, seconds: float) -> None:
+def drain(node: MonitorNode, seconds: float) -> None:
     """Take what is still queued for the monitor."""
     end = time.monotonic() + seconds
     while time.monotonic() < end:
-        rclpy.spin_once(node, timeout_sec=0.05)
+        node.spin_once(0.05)
 
 
 def _interrupt(signum, frame) -> None:
@@ -223,7 +226,7 @@ def run(args: argparse.Namespace) -> int:
     died: list[Child] = []
     try:
         while True:
-            rclpy.spin_once(monitor, timeout_sec=0.05)
+            monitor.spin_once(0.05)
             died = [c for c in children if c.proc.poll() is not None]
             wall = time.monotonic() - progress.first_wall if progress.first_wall else 0.0
             if time.monotonic() - last_print > (1.0 if tty else 10.0):

@@ -10,6 +10,7 @@ import time
 import rclpy
 import yaml
 from ament_index_python.packages import get_package_share_directory
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
@@ -57,12 +58,15 @@ def main(args=None) -> None:
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
     node = RecorderNode()
+    # one executor for the whole run: rclpy.spin_once(node) would add and remove the node each call
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
     try:
         while not stop.is_set():
-            rclpy.spin_once(node, timeout_sec=0.1)
+            executor.spin_once(timeout_sec=0.1)
         written, quiet_since = sum(node.bag.counts.values()), time.monotonic()
         while time.monotonic() - quiet_since < DRAIN_QUIET_S:
-            rclpy.spin_once(node, timeout_sec=0.05)
+            executor.spin_once(timeout_sec=0.05)
             if (now := sum(node.bag.counts.values())) != written:
                 written, quiet_since = now, time.monotonic()
     finally:
