@@ -291,8 +291,7 @@ class DynamicsNode(Node):
 def main(args=None) -> None:
     rclpy.init(args=args)
     node = DynamicsNode()
-    # one executor for the whole run: rclpy.spin_once(node) would add and remove the node each call
-    executor = SingleThreadedExecutor()
+    executor = SingleThreadedExecutor()  # one for the run, see the README, 'CPU per message'
     executor.add_node(node)
     code = 0
     try:

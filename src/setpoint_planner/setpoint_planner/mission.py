@@ -58,8 +58,7 @@ class MonitorNode(Node):
         self.progress = progress
         self.create_subscription(DiagnosticArray, "/vp_attitude/status", self.on_status, QOS)
         self.create_subscription(DiagnosticArray, "/diagnostics", self.on_diagnostics, QOS)
-        # One executor for the node's lifetime: rclpy.spin_once(node) adds and removes the node
-        # on every call, which costs more than the callbacks.
+        # One executor for the node's lifetime (rclpy.spin_once(node) adds and removes it each call).
         self.spinner = SingleThreadedExecutor()
         self.spinner.add_node(self)
 

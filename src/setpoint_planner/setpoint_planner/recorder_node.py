@@ -10,7 +10,7 @@ import time
 import rclpy
 import yaml
 from ament_index_python.packages import get_package_share_directory
-from rclpy.executors import SingleThreadedExecutor
+from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
@@ -58,8 +58,7 @@ def main(args=None) -> None:
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
     node = RecorderNode()
-    # one executor for the whole run: rclpy.spin_once(node) would add and remove the node each call
-    executor = SingleThreadedExecutor()
+    executor = EventsExecutor()  # why not rclpy.spin_once: see the README, 'CPU per message'
     executor.add_node(node)
     try:
         while not stop.is_set():
