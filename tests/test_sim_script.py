@@ -25,6 +25,10 @@ def test_success_flies_test_turn_and_writes_the_run_folder(tmp_path):
     assert summary["wall_time_s"] > 0 and summary["render_time_s"] > 0
     for name in ("metadata.yaml", "ok.mcap", "trajectory.png", "errors.png", "logs/dynamics_node.log"):
         assert (folder / name).stat().st_size > 0, name
+    # nothing in flight is lost at the stop: every odometry period the simulator published is in the bag
+    published = int(re.search(r"published (\d+) odometry periods", (folder / "logs/dynamics_node.log").read_text())[1])
+    for topic in ("/odom", "/ground_truth/odom", "/range/front"):
+        assert summary["recorded_counts"][topic] == published, topic
     assert "[sim] t " in run.stdout
 
 

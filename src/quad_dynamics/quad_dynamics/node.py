@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import math
 import os
+import signal
 import sys
+import threading
 import time
 
 import rclpy
@@ -20,9 +22,11 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.duration import Duration
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import Range
 
@@ -33,6 +37,7 @@ from quad_dynamics.sim import Crash, QuadrotorSim
 QOS = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 STATUS_NAME = "dynamics_node: simulator"
 YAW_ONLY_TOL = 1e-3
+ACK_TIMEOUT_S = 2.0
 
 
 def stamp_ns(stamp) -> int:
@@ -91,6 +96,7 @@ class DynamicsNode(Node):
         self.counters = {"lockstep_waits": 0, "lockstep_timeouts": 0, "setpoints_accepted": 0,
                          "setpoints_rejected": 0}
         self.crash: Crash | None = None
+        self.periods_published = 0
         self.finished = False
         self.running = False
         self.holding_ns: int | None = None
@@ -258,6 +264,7 @@ class DynamicsNode(Node):
         /ground_truth/odom (the renderer's trigger) at the current sim time: what the vehicle
         measures is out before the chain that ends in /setpoint starts."""
         s, t_ns = self.sim.state, self.sim.t_ns
+        self.periods_published += 1
         if t_ns % self.clock_ns == 0 or t_ns % self.vision_ns == 0:
             fill_stamp(self.clock_msg.clock, t_ns)
             self.clock_pub.publish(self.clock_msg)
@@ -268,6 +275,12 @@ class DynamicsNode(Node):
         rng.range = d if d <= rng.max_range else math.inf
         self.range_pub.publish(rng)
         self.gt_pub.publish(self._fill_odometry(self.gt_msg, s))
+
+    def flush(self, timeout_s: float) -> bool:
+        """True once every subscriber acknowledged every message published so far."""
+        deadline = time.monotonic() + timeout_s
+        return all(pub.wait_for_all_acked(Duration(seconds=max(0.0, deadline - time.monotonic())))
+                   for pub in (self.clock_pub, self.odom_pub, self.range_pub, self.gt_pub, self.diag_pub))
 
     def publish_diagnostics(self) -> None:
         s = self.sim.state
@@ -289,24 +302,27 @@ class DynamicsNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
+    """Run until a crash, `max_sim_time_s`, SIGINT or SIGTERM; then wait for every subscriber to
+    acknowledge what was published (a writer that exits drops its unacknowledged samples: the
+    recorder lost the last ~0.25 s of a run that way) and exit 1 on a crash, else 0."""
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: stop.set())
     node = DynamicsNode()
     executor = SingleThreadedExecutor()  # one for the run, see the README, 'CPU per message'
     executor.add_node(node)
-    code = 0
     try:
-        while rclpy.ok() and not node.done:
+        while not stop.is_set() and not node.done:
             executor.spin_once(timeout_sec=0.1)
-        code = 1 if node.crashed else 0
-        linger = time.monotonic() + 0.5  # let the last diagnostics reach reliable subscribers
-        while rclpy.ok() and time.monotonic() < linger:
-            executor.spin_once(timeout_sec=0.05)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        if not node.flush(ACK_TIMEOUT_S):
+            node.get_logger().warning(f"some samples not acknowledged after {ACK_TIMEOUT_S} s")
+        node.get_logger().info(f"published {node.periods_published} odometry periods, the last at "
+                               f"{node.sim.t_ns * 1e-9:.3f} s")
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
-    sys.exit(code)
+    sys.exit(1 if node.crashed else 0)
 
 
 if __name__ == "__main__":
