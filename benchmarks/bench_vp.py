@@ -21,7 +21,7 @@ from pathlib import Path  # noqa: E402
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
-from fisheye_render.camera import FisheyeModel  # noqa: E402
+from fisheye_camera.camera import FisheyeModel  # noqa: E402
 from vp_attitude.edges import detect_edges, to_gray  # noqa: E402
 from vp_attitude.estimator import estimate_attitude, frame_rng  # noqa: E402
 from vp_attitude.great_circles import extract_planes  # noqa: E402

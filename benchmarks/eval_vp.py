@@ -22,9 +22,10 @@ import cv2
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from fisheye_render.camera import R_BASE_CAM, FisheyeModel
+from fisheye_camera.camera import FisheyeModel
+from fisheye_camera.mount import R_BASE_CAM
 from fisheye_render.renderer import Renderer, render_with_retry
-from fisheye_render.scene import Scene, load_scene
+from corridor_world.scene import Scene, load_scene
 from vp_attitude.estimator import estimate_attitude, frame_rng
 from vp_attitude.params import VpParams
 from vp_attitude.rotation import rotation_angle_deg

@@ -10,10 +10,10 @@ from rosbags.typesys import Stores, get_typestore
 
 from fisheye_render.node import RenderNode
 from quad_dynamics.node import DynamicsNode
-from setpoint_planner.bag import CONTRACT_TOPICS
+from corridor_bringup.bag import CONTRACT_TOPICS
 from setpoint_planner.node import PlannerNode
 from setpoint_planner.planner import Phase
-from setpoint_planner.recorder_node import RecorderNode, message_class
+from corridor_bringup.recorder_node import RecorderNode, message_class
 from vp_attitude.node import VpAttitudeNode
 
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)

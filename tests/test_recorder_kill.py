@@ -18,7 +18,7 @@ QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=D
 
 def record(ros, bag, frames: int, stop_signal: int) -> None:
     ctx, executor, nodes = ros
-    proc = subprocess.Popen([str(RUN_NODE), "setpoint_planner", "recorder_node", "--ros-args",
+    proc = subprocess.Popen([str(RUN_NODE), "corridor_bringup", "recorder_node", "--ros-args",
                              "-p", f"bag_path:={bag}"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     node = rclpy.create_node("image_source", context=ctx)
     nodes.append(node)

@@ -11,8 +11,8 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from scipy.spatial.transform import Rotation
 
-from setpoint_planner.bag import RunBag
-from setpoint_planner.bag_player import BagPlayer
+from corridor_bringup.bag import RunBag
+from corridor_bringup.bag_player import BagPlayer
 from vp_attitude.node import VpAttitudeNode
 from vp_attitude.params import VpParams
 from vp_attitude.tune import load_frames, main, plane_stage, replay

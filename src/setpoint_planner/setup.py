@@ -22,9 +22,6 @@ setup(
     entry_points={
         "console_scripts": [
             'planner_node = setpoint_planner.node:main',
-            'recorder_node = setpoint_planner.recorder_node:main',
-            'run_report = setpoint_planner.run_report:main',
-            'bag_player = setpoint_planner.bag_player:main',
         ],
     },
 )

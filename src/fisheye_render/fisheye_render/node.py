@@ -17,10 +17,10 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import CameraInfo, Image
 
-from .camera import FisheyeModel
+from fisheye_camera.camera import FisheyeModel
 from .frames import FrameRenderer, FrameResult
 from .renderer import PovrayMissing, Renderer, RenderQuality
-from .scene import load_scene
+from corridor_world.scene import load_scene
 
 NODE_NAME = "render_node"
 FRAME_ID = "fisheye_optical_frame"

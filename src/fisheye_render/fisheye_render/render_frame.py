@@ -13,9 +13,9 @@ import cv2
 import yaml
 from scipy.spatial.transform import Rotation
 
-from .camera import FisheyeModel
+from fisheye_camera.camera import FisheyeModel
 from .renderer import PovrayMissing, RenderError, Renderer, RenderQuality, render_with_retry
-from .scene import load_scene
+from corridor_world.scene import load_scene
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:

@@ -33,8 +33,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from .camera import FisheyeModel
-from .scene import Scene
+from fisheye_camera.camera import FisheyeModel
+from corridor_world.scene import Scene
 from .sdl import camera_sdl, lights_sdl, scene_sdl
 
 POVRAY_PACKAGE = "povray"

@@ -11,8 +11,9 @@ import math
 
 import numpy as np
 
-from .camera import FisheyeModel, p_world_cam, R_world_cam
-from .scene import Scene
+from fisheye_camera.camera import FisheyeModel
+from fisheye_camera.mount import R_world_cam, p_world_cam
+from corridor_world.scene import Scene
 
 WALL_THICKNESS = 0.2
 DOOR_WIDTH, DOOR_HEIGHT = 0.9, 2.1

@@ -8,7 +8,8 @@ import cv2
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from fisheye_render.camera import FisheyeModel, R_world_cam, p_world_cam
+from fisheye_camera.camera import FisheyeModel
+from fisheye_camera.mount import R_world_cam, p_world_cam
 from fisheye_render.sdl import camera_sdl, pov
 
 

@@ -3,7 +3,7 @@
 import cv2
 import yaml
 
-from fisheye_render.camera import FisheyeModel
+from fisheye_camera.camera import FisheyeModel
 from fisheye_render.render_frame import main
 
 

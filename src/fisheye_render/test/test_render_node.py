@@ -12,7 +12,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from sensor_msgs.msg import CameraInfo, Image
 
-from fisheye_render.camera import FisheyeModel
+from fisheye_camera.camera import FisheyeModel
 from fisheye_render.node import QOS, RenderNode, main
 from fisheye_render.renderer import PovrayMissing
 from fake_povray import fake_povray

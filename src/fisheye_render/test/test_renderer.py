@@ -6,10 +6,10 @@ import time
 import numpy as np
 import pytest
 
-from fisheye_render.camera import FisheyeModel
+from fisheye_camera.camera import FisheyeModel
 from fisheye_render.frames import FrameRenderer
 from fisheye_render.renderer import PovrayMissing, RenderError, Renderer, render_with_retry
-from fisheye_render.scene import load_scene
+from corridor_world.scene import load_scene
 from fake_povray import fake_povray
 
 

@@ -30,7 +30,7 @@ from rclpy.signals import SignalHandlerOptions
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import Range
 
-from fisheye_render.scene import load_scene
+from corridor_world.scene import load_scene
 from quad_dynamics.params import NoiseParams, load_gains, load_vehicle
 from quad_dynamics.sim import Crash, QuadrotorSim
 

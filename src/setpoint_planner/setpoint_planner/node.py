@@ -18,8 +18,8 @@ from rclpy.serialization import deserialize_message
 from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import Range
 
-from fisheye_render.camera import R_BASE_CAM
-from fisheye_render.scene import load_scene
+from fisheye_camera.mount import R_BASE_CAM
+from corridor_world.scene import load_scene
 from setpoint_planner.planner import CorridorPlanner, Phase, PlannerParams
 
 QOS = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)

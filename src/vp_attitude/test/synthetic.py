@@ -5,7 +5,8 @@ import cv2
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from fisheye_render.camera import R_BASE_CAM, FisheyeModel
+from fisheye_camera.camera import FisheyeModel
+from fisheye_camera.mount import R_BASE_CAM
 
 
 def corridor_segments(width: float = 2.4, height: float = 3.0, tile: float = 0.6) -> np.ndarray:

@@ -7,7 +7,8 @@ import pytest
 import yaml
 from scipy.spatial.transform import Rotation
 
-from fisheye_render.camera import R_BASE_CAM, FisheyeModel
+from fisheye_camera.camera import FisheyeModel
+from fisheye_camera.mount import R_BASE_CAM
 from synthetic import camera_rotation, corridor_segments, render_lines
 from vp_attitude.estimate_cli import main as estimate_main
 from vp_attitude.estimator import draw_debug, estimate_attitude, frame_rng

@@ -14,7 +14,8 @@ from rclpy.parameter import Parameter
 from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import CameraInfo, Image
 
-from fisheye_render.camera import R_BASE_CAM, FisheyeModel
+from fisheye_camera.camera import FisheyeModel
+from fisheye_camera.mount import R_BASE_CAM
 from synthetic import camera_rotation, corridor_segments, render_lines
 from vp_attitude.node import QOS, VpAttitudeNode
 from vp_attitude.rotation import rotation_angle_deg

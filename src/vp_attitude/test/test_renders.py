@@ -13,7 +13,7 @@ import cv2
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from fisheye_render.camera import FisheyeModel
+from fisheye_camera.camera import FisheyeModel
 from vp_attitude.estimator import estimate_attitude, frame_rng
 from vp_attitude.params import VpParams
 from vp_attitude.rotation import rotation_angle_deg

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from fisheye_render.camera import FisheyeModel
+from fisheye_camera.camera import FisheyeModel
 from vp_attitude.edges import EdgePixels, detect_edges
 from vp_attitude.great_circles import extract_planes
 from vp_attitude.params import VpParams

@@ -14,7 +14,7 @@ from functools import lru_cache
 import cv2
 import numpy as np
 
-from fisheye_render.camera import FisheyeModel
+from fisheye_camera.camera import FisheyeModel
 
 from .params import VpParams
 

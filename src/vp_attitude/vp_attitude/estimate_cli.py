@@ -9,7 +9,8 @@ import numpy as np
 import yaml
 from scipy.spatial.transform import Rotation
 
-from fisheye_render.camera import R_BASE_CAM, FisheyeModel
+from fisheye_camera.camera import FisheyeModel
+from fisheye_camera.mount import R_BASE_CAM
 
 from .estimator import draw_debug, estimate_attitude, frame_rng
 from .params import VpParams

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
-from fisheye_render.camera import FisheyeModel
+from fisheye_camera.camera import FisheyeModel
 
 from .edges import detect_edges, to_gray
 from .great_circles import extract_planes

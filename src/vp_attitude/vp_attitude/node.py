@@ -19,7 +19,7 @@ from rclpy.serialization import deserialize_message
 from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import CameraInfo, Image
 
-from fisheye_render.camera import FisheyeModel
+from fisheye_camera.camera import FisheyeModel
 
 from .estimator import REJECT_REASONS, VpResult, draw_debug, estimate_attitude, frame_rng
 from .params import NODE_NAME, VpParams, load_parameter_dict

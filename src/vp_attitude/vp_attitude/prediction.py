@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fisheye_render.camera import R_BASE_CAM
+from fisheye_camera.mount import R_BASE_CAM
 
 LEVEL_R_CAM_WORLD: np.ndarray = R_BASE_CAM.T
 """R_cam_world of a level vehicle heading along world +x (used when nothing else is known)."""

@@ -32,7 +32,7 @@ from rosbags.rosbag2 import ReaderError
 from rosbags.typesys import Stores, get_typestore
 from scipy.spatial.transform import Rotation
 
-from fisheye_render.camera import FisheyeModel
+from fisheye_camera.camera import FisheyeModel
 
 from .estimator import PLANE_STAGE_FIELDS, VpResult, attitude_from_planes, draw_debug, frame_rng, line_planes
 from .params import VpParams

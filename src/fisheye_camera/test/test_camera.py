@@ -4,7 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from fisheye_render.camera import R_BASE_CAM, T_BASE_CAM, FisheyeModel
+from fisheye_camera.camera import FisheyeModel
+from fisheye_camera.mount import R_BASE_CAM, T_BASE_CAM
 
 
 def test_mount_axes():

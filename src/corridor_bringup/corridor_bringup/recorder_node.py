@@ -1,4 +1,4 @@
-"""recorder_node: every contract topic, as raw CDR, into a run bag (INTERFACES.md, Bags)."""
+"""recorder_node: every contract topic, as raw CDR, into a run bag (docs/INTERFACES.md, "Bags")."""
 from __future__ import annotations
 
 import importlib
@@ -8,17 +8,14 @@ import threading
 import time
 
 import rclpy
-import yaml
-from ament_index_python.packages import get_package_share_directory
 from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 
-from setpoint_planner.bag import CONTRACT_TOPICS, RunBag
+from corridor_bringup.bag import CONTRACT_TOPICS, RunBag
+from fisheye_camera.ros import QOS, declare_from_yaml
 
 DRAIN_QUIET_S = 0.5
-QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 
 
 def message_class(msgtype: str) -> type:
@@ -32,11 +29,7 @@ class RecorderNode(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__("recorder_node", **kwargs)
-        path = os.path.join(get_package_share_directory("setpoint_planner"), "config", "recorder_node.yaml")
-        with open(path) as f:
-            defaults = yaml.safe_load(f)["recorder_node"]["ros__parameters"]
-        self.declare_parameters("", list(defaults.items()))
-        bag_path = self.get_parameter("bag_path").value or os.path.join("bags", time.strftime("%Y%m%d-%H%M%S"))
+        bag_path = declare_from_yaml(self, "corridor_bringup")["bag_path"] or os.path.join("bags", time.strftime("%Y%m%d-%H%M%S"))
         self.bag = RunBag(bag_path)
         for topic, msgtype in CONTRACT_TOPICS.items():
             self.create_subscription(message_class(msgtype), topic,

@@ -18,9 +18,9 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from rosbags.highlevel import AnyReaderError
 from rosbags.rosbag2 import ReaderError
 
-from setpoint_planner.bag import CONTRACT_TOPICS, cdr_stamp_ns
-from setpoint_planner.playback import Pacer, bag_topics, read_messages
-from setpoint_planner.recorder_node import message_class
+from corridor_bringup.bag import CONTRACT_TOPICS, cdr_stamp_ns
+from corridor_bringup.playback import Pacer, bag_topics, read_messages
+from corridor_bringup.recorder_node import message_class
 
 PUB_QOS = QoSProfile(history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.VOLATILE)

@@ -26,7 +26,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
-from setpoint_planner.run_report import write_report
+from corridor_bringup.run_report import write_report
 
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 EXIT_OK, EXIT_CRASH, EXIT_DIED = 0, 1, 2
@@ -99,7 +99,7 @@ class Child:
 
 
 # Start order: the recorder first; the simulator (the clock and the lockstep) last.
-NODES = (("recorder_node", "setpoint_planner"), ("planner_node", "setpoint_planner"),
+NODES = (("recorder_node", "corridor_bringup"), ("planner_node", "setpoint_planner"),
          ("vp_attitude_node", "vp_attitude"), ("render_node", "fisheye_render"), ("dynamics_node", "quad_dynamics"))
 
 
@@ -288,7 +288,7 @@ def parse_params(items: list[str]) -> dict[str, dict[str, str]]:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="sim.sh", description="Fly the corridor mission and record it.",
                                      formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    parser.add_argument("--scene", default="two_corridors", help="scene name or path (fisheye_render scene file)")
+    parser.add_argument("--scene", default="two_corridors", help="scene name or path (corridor_world scene file)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the simulator's measurement noise")
     parser.add_argument("--duration", type=float, default=150.0, help="sim seconds at most, as the seed")
     parser.add_argument("--vision-period", type=float, default=1.0, help="sim seconds between vision instants")

@@ -12,8 +12,8 @@ from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 from scipy.spatial.transform import Rotation
 
-from fisheye_render.camera import R_BASE_CAM
-from fisheye_render.scene import Scene, load_scene
+from fisheye_camera.mount import R_BASE_CAM
+from corridor_world.scene import Scene, load_scene
 
 NS = 1_000_000_000
 CRASH_STATUS = "dynamics_node: simulator"

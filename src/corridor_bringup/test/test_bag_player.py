@@ -12,8 +12,8 @@ from rosbags.typesys import Stores, get_typestore
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Image
 
-from setpoint_planner.bag import RunBag
-from setpoint_planner.bag_player import BagPlayer, main, parse_remap
+from corridor_bringup.bag import RunBag
+from corridor_bringup.bag_player import BagPlayer, main, parse_remap
 
 TS = get_typestore(Stores.ROS2_JAZZY)
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)

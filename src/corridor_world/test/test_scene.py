@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from fisheye_render.scene import load_scene
+from corridor_world.scene import load_scene
 
 
 @pytest.fixture(scope="module")

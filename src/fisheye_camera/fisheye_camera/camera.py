@@ -1,9 +1,8 @@
-"""The downward equidistant fisheye camera (pure Python, no ROS).
+"""The equidistant fisheye camera model (pure Python, no ROS), built from CameraInfo.
 
-Mount per INTERFACES.md: optical axis straight down out of the underside,
-top of the image forward. Equidistant model r = f * theta (INTERFACES.md; the
-seed projects lines through the fisheye in §3.1),
-pixel centres at integer coordinates (ROS convention).
+Equidistant model r = f * theta (docs/INTERFACES.md; the seed projects lines
+through the fisheye in §3.1), pixel centres at integer coordinates (ROS
+convention). The mount on the vehicle is in ``mount.py``.
 """
 from __future__ import annotations
 
@@ -12,23 +11,6 @@ from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
-
-R_BASE_CAM: np.ndarray = np.array(
-    [
-        [0.0, -1.0, 0.0],
-        [-1.0, 0.0, 0.0],
-        [0.0, 0.0, -1.0],
-    ]
-)
-"""Columns = camera axes in base_link: x_cam = -y_base, y_cam = -x_base, z_cam = -z_base."""
-
-T_BASE_CAM: np.ndarray = np.array([0.0, 0.0, -0.10])
-"""Camera optical centre in base_link, metres."""
-
-POVRAY_CENTRE_OFFSET: tuple[float, float] = (-0.5, -0.5)
-"""Measured principal point of POV-Ray 3.7's fisheye relative to (W/2, H/2):
-(cx, cy) = ((W - 1)/2, (H - 1)/2) (see test_projection.py)."""
-
 
 @dataclass(frozen=True)
 class FisheyeModel:
@@ -42,14 +24,15 @@ class FisheyeModel:
 
     @classmethod
     def default(cls, width: int = 640, height: int = 480, fov_deg: float = 185.0) -> FisheyeModel:
-        """Image circle inscribed in the shorter side: f = (min(W, H)/2) / (fov/2 in rad)."""
+        """Image circle inscribed in the shorter side, f = (min(W, H)/2) / (fov/2 in rad),
+        centred on the image: (cx, cy) = ((W - 1)/2, (H - 1)/2) with integer pixel centres."""
         f = (min(width, height) / 2.0) / math.radians(fov_deg / 2.0)
         return cls(
             width=int(width),
             height=int(height),
             f=f,
-            cx=width / 2.0 + POVRAY_CENTRE_OFFSET[0],
-            cy=height / 2.0 + POVRAY_CENTRE_OFFSET[1],
+            cx=(width - 1) / 2.0,
+            cy=(height - 1) / 2.0,
         )
 
     @classmethod
@@ -127,12 +110,3 @@ class FisheyeModel:
             "projection_matrix": matrix(3, 4, info["p"]),
         }
 
-
-def R_world_cam(R_world_base: np.ndarray) -> np.ndarray:
-    """Camera axes in world: R_world_base @ R_BASE_CAM (R_cam_world is its transpose)."""
-    return np.asarray(R_world_base, dtype=float) @ R_BASE_CAM
-
-
-def p_world_cam(R_world_base: np.ndarray, p_world_base: np.ndarray) -> np.ndarray:
-    """Camera optical centre in world."""
-    return np.asarray(p_world_base, dtype=float) + np.asarray(R_world_base, dtype=float) @ T_BASE_CAM

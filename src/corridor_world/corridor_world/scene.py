@@ -16,6 +16,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from fisheye_camera.share import share_dir
+
 _EPS = 1e-9
 _SIDES = ("left", "right")
 
@@ -224,16 +226,8 @@ def _merge_collinear(pieces: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
 
 
 def _scene_dir() -> Path:
-    """Installed share/fisheye_render/scenes, or the package source dir when not installed."""
-    try:
-        from ament_index_python.packages import get_package_share_directory
-
-        share = Path(get_package_share_directory("fisheye_render")) / "scenes"
-        if share.is_dir():
-            return share
-    except (ImportError, LookupError, ValueError):
-        pass
-    return Path(__file__).resolve().parent.parent / "scenes"
+    """Installed share/corridor_world/scenes, or the package source dir when not installed."""
+    return share_dir("corridor_world") / "scenes"
 
 
 def scene_path(name_or_path: str) -> Path:
@@ -243,7 +237,7 @@ def scene_path(name_or_path: str) -> Path:
 
 
 def load_scene(name_or_path: str) -> Scene:
-    """Load a scene by name (``<share>/fisheye_render/scenes/<name>.yaml``) or path."""
+    """Load a scene by name (``<share>/corridor_world/scenes/<name>.yaml``) or path."""
     path = scene_path(name_or_path)
     if not path.is_file():
         raise ValueError(f"scene file not found: {path}")

@@ -1,0 +1,54 @@
+"""The wire contract's names, in one place (pure Python, no ROS): topics, the QoS
+depth, diagnostic status names, and stamp arithmetic. docs/INTERFACES.md is their
+description; this module is their value."""
+from __future__ import annotations
+
+import struct
+
+CLOCK = "/clock"
+ODOM = "/odom"
+GROUND_TRUTH = "/ground_truth/odom"
+RANGE_FRONT = "/range/front"
+IMAGE = "/fisheye/image_raw"
+CAMERA_INFO = "/fisheye/camera_info"
+VP_POSE = "/vp_attitude/pose"
+VP_STATUS = "/vp_attitude/status"
+VP_DEBUG_IMAGE = "/vp_attitude/debug_image"
+SETPOINT = "/setpoint"
+DIAGNOSTICS = "/diagnostics"
+
+QOS_DEPTH = 100
+"""Every contract topic: reliable, volatile, keep last QOS_DEPTH (a vision period of
+100 Hz odometry fits in one queue)."""
+
+SIMULATOR_STATUS = "dynamics_node: simulator"
+RENDER_STATUS = "render_node: frame"
+PLANNER_STATUS = "planner_node: mission"
+VISION_FRAME_STATUS = "vp_attitude_node: frame"
+VISION_COUNTERS_STATUS = "vp_attitude_node: counters"
+
+NS_PER_S = 1_000_000_000
+
+
+def to_ns(sec: int, nanosec: int) -> int:
+    """builtin_interfaces/Time fields as integer nanoseconds."""
+    return sec * NS_PER_S + nanosec
+
+
+def from_ns(t_ns: int) -> tuple[int, int]:
+    """Integer nanoseconds as builtin_interfaces/Time (sec, nanosec)."""
+    return t_ns // NS_PER_S, t_ns % NS_PER_S
+
+
+def period_ns(period_s: float) -> int:
+    """A period in seconds as integer nanoseconds (vision instants are t_k = k * period_ns)."""
+    return round(period_s * 1e9)
+
+
+def cdr_stamp_ns(data: bytes | memoryview) -> int:
+    """The leading builtin_interfaces/Time of a little-endian CDR message, in ns.
+
+    Every contract message starts with one: std_msgs/Header.stamp, or Clock.clock.
+    """
+    sec, nanosec = struct.unpack_from("<iI", data, 4)
+    return to_ns(sec, nanosec)

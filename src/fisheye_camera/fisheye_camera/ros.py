@@ -1,0 +1,78 @@
+"""The ROS edge shared by every node: the contract's QoS profile, message stamps and
+images as numbers, parameters declared from a package's installed YAML, and the
+events-executor loop. The only module of this package that imports rclpy."""
+from __future__ import annotations
+
+import numpy as np
+import rclpy
+import yaml
+from rclpy.executors import ExternalShutdownException
+from rclpy.experimental import EventsExecutor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+from .contract import QOS_DEPTH, from_ns, to_ns
+from .share import share_dir
+
+QOS = QoSProfile(depth=QOS_DEPTH, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
+"""The one QoS profile of every contract topic (docs/INTERFACES.md, "QoS")."""
+
+CHANNELS = {"rgb8": 3, "bgr8": 3, "mono8": 1}
+
+
+def stamp_ns(stamp) -> int:
+    """builtin_interfaces/Time as integer nanoseconds."""
+    return to_ns(stamp.sec, stamp.nanosec)
+
+
+def set_stamp(stamp, t_ns: int) -> None:
+    """Write integer nanoseconds into a builtin_interfaces/Time."""
+    stamp.sec, stamp.nanosec = from_ns(t_ns)
+
+
+def image_array(msg) -> np.ndarray:
+    """sensor_msgs/Image (rgb8, bgr8 or mono8) as an (H, W, C) uint8 view, row padding removed.
+
+    Raises ValueError on an unknown encoding or a buffer that does not match the header."""
+    channels = CHANNELS.get(msg.encoding)
+    if channels is None:
+        raise ValueError(f"unsupported encoding {msg.encoding!r}")
+    if msg.width <= 0 or msg.height <= 0 or msg.step < msg.width * channels:
+        raise ValueError(f"bad image size {msg.width}x{msg.height}, step {msg.step}")
+    if len(msg.data) < msg.step * msg.height:
+        raise ValueError(f"image buffer of {len(msg.data)} bytes for step {msg.step} x {msg.height} rows")
+    rows = np.frombuffer(bytes(msg.data) if isinstance(msg.data, list) else msg.data, np.uint8,
+                         count=msg.step * msg.height).reshape(msg.height, msg.step)
+    return rows[:, : msg.width * channels].reshape(msg.height, msg.width, channels)
+
+
+def yaml_defaults(package: str, node_name: str) -> dict:
+    """The node's ``ros__parameters`` in ``<share>/config/<node_name>.yaml``: the only copy
+    of its defaults."""
+    path = share_dir(package) / "config" / f"{node_name}.yaml"
+    return yaml.safe_load(path.read_text())[node_name]["ros__parameters"]
+
+
+def declare_from_yaml(node: Node, package: str) -> dict:
+    """Declare every parameter of the node's installed YAML; return their values."""
+    defaults = yaml_defaults(package, node.get_name())
+    node.declare_parameters("", list(defaults.items()))
+    return {name: node.get_parameter(name).value for name in defaults}
+
+
+def spin(node: Node) -> None:
+    """Spin ``node`` on an EventsExecutor until shutdown or Ctrl-C, then destroy it.
+
+    ``spin_once`` in a loop: ``EventsExecutor.spin()`` busy-waits at 100 % CPU in
+    rclpy 7.1.6 (README, "CPU per message")."""
+    executor = EventsExecutor()
+    executor.add_node(node)
+    try:
+        while rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        executor.shutdown()
+        node.destroy_node()
+        rclpy.try_shutdown()
