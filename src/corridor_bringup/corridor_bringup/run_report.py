@@ -3,111 +3,61 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from rosbags.highlevel import AnyReader
-from rosbags.typesys import Stores, get_typestore
 from scipy.spatial.transform import Rotation
 
-from fisheye_camera.mount import R_BASE_CAM
+from corridor_bringup.run_data import RunData, read_run
+from corridor_bringup.run_plots import plot_errors, plot_trajectory
 from corridor_world.scene import Scene, load_scene
-
-NS = 1_000_000_000
-CRASH_STATUS = "dynamics_node: simulator"
-ERROR_LEVEL = 2
+from fisheye_camera.mount import R_BASE_CAM
 
 
-@dataclass
-class RunData:
-    """What a run bag holds, as arrays (times in seconds of sim time)."""
-
-    t: np.ndarray                 # (N,) ground-truth odometry stamps
-    position: np.ndarray          # (N, 3) true base_link position in world
-    R_world_base: np.ndarray      # (N, 3, 3) true attitude
-    setpoint_t: np.ndarray        # (M,)
-    setpoint: np.ndarray          # (M, 3)
-    vision_t: np.ndarray          # (K,) stamps of /vp_attitude/status
-    vision_accepted: np.ndarray   # (K,) bool
-    pose_t: np.ndarray            # (J,) stamps of accepted /vp_attitude/pose
-    R_cam_world_est: np.ndarray   # (J, 3, 3)
-    render_wall_s: float          # sum of per-frame POV-Ray time reported by render_node
-    turn_position: np.ndarray | None
-    mission_complete: bool
-    crashed: bool                 # the simulator reported a crash on /diagnostics
-    counts: dict[str, int]
-
-
-def _stamp(header) -> int:
-    return header.stamp.sec * NS + header.stamp.nanosec
-
-
-def read_run(bag: Path) -> RunData:
-    """Decode the topics a summary needs; a clear error when the bag lacks them."""
-    typestore = get_typestore(Stores.ROS2_JAZZY)
-    gt, sp, status, poses = [], [], [], []
-    render_s, turn, complete, crashed = 0.0, None, False, False
-    with AnyReader([Path(bag)], default_typestore=typestore) as reader:
-        counts = {c.topic: c.msgcount for c in reader.connections}
-        wanted = [c for c in reader.connections if c.topic in
-                  ("/ground_truth/odom", "/setpoint", "/vp_attitude/status", "/vp_attitude/pose", "/diagnostics")]
-        for conn, _, raw in reader.messages(connections=wanted):
-            msg = reader.deserialize(raw, conn.msgtype)
-            if conn.topic == "/ground_truth/odom":
-                p, q = msg.pose.pose.position, msg.pose.pose.orientation
-                gt.append((_stamp(msg.header), p.x, p.y, p.z, q.x, q.y, q.z, q.w))
-            elif conn.topic == "/setpoint":
-                p = msg.pose.position
-                sp.append((_stamp(msg.header), p.x, p.y, p.z))
-            elif conn.topic == "/vp_attitude/status":
-                status.append((_stamp(msg.header), bool(msg.status) and msg.status[0].level == 0))
-            elif conn.topic == "/vp_attitude/pose":
-                q = msg.pose.orientation
-                poses.append((_stamp(msg.header), q.x, q.y, q.z, q.w))
-            else:
-                for s in msg.status:
-                    values = {kv.key: kv.value for kv in s.values}
-                    if s.name == "render_node: frame" and "render_wall_s" in values:
-                        render_s += float(values["render_wall_s"])
-                    elif s.name == CRASH_STATUS and s.level == ERROR_LEVEL:
-                        crashed = True
-                    elif s.name == "planner_node: mission":
-                        complete = complete or s.message == "mission complete"
-                        if values.get("turn_position"):
-                            turn = np.array([float(v) for v in values["turn_position"].split()])
-    if not gt:
-        raise ValueError(f"{bag}: no /ground_truth/odom messages: cannot summarise the run")
-    gt_a = np.array(gt)
-    order = np.argsort(gt_a[:, 0], kind="stable")
-    gt_a = gt_a[order]
-    sp_a = np.array(sp).reshape(-1, 4)
-    st_a = np.array(status, dtype=float).reshape(-1, 2)
-    po_a = np.array(poses).reshape(-1, 5)
-    return RunData(
-        t=gt_a[:, 0] / NS, position=gt_a[:, 1:4], R_world_base=Rotation.from_quat(gt_a[:, 4:8]).as_matrix(),
-        setpoint_t=sp_a[:, 0] / NS, setpoint=sp_a[:, 1:4],
-        vision_t=st_a[:, 0] / NS, vision_accepted=st_a[:, 1].astype(bool),
-        pose_t=po_a[:, 0] / NS,
-        R_cam_world_est=Rotation.from_quat(po_a[:, 1:5]).as_matrix() if len(po_a) else np.zeros((0, 3, 3)),
-        render_wall_s=render_s, turn_position=turn, mission_complete=complete, crashed=crashed, counts=counts)
+def _at_stamps(t: np.ndarray, stamps: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Indices into ``t`` of the entries of ``stamps`` found in it (to 1 µs), and that mask."""
+    idx = np.searchsorted(t, stamps)
+    ok = (idx < len(t)) & (np.abs(t[np.minimum(idx, len(t) - 1)] - stamps) < 1e-6)
+    return idx[ok], ok
 
 
 def attitude_errors_deg(run: RunData) -> tuple[np.ndarray, np.ndarray]:
     """(stamps, angle of R_est · R_true^T) for every accepted estimate with ground truth at its stamp."""
-    idx = np.searchsorted(run.t, run.pose_t)
-    ok = (idx < len(run.t)) & (np.abs(run.t[np.minimum(idx, len(run.t) - 1)] - run.pose_t) < 1e-6)
-    R_true = np.transpose(run.R_world_base[idx[ok]] @ R_BASE_CAM, (0, 2, 1))
+    idx, ok = _at_stamps(run.t, run.pose_t)
+    if not ok.any():
+        return run.pose_t[ok], np.zeros(0)
+    R_true = np.transpose(run.R_world_base[idx] @ R_BASE_CAM, (0, 2, 1))
     delta = run.R_cam_world_est[ok] @ np.transpose(R_true, (0, 2, 1))
-    return run.pose_t[ok], np.degrees(Rotation.from_matrix(delta).magnitude()) if ok.any() else np.zeros(0)
+    return run.pose_t[ok], np.degrees(Rotation.from_matrix(delta).magnitude())
+
+
+def odometry_errors(run: RunData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(stamps, yaw error deg, horizontal position error m) of /odom against ground truth at
+    the same stamps; the yaw error is estimate minus truth, wrapped to (-180, 180]."""
+    idx, ok = _at_stamps(run.t, run.odom_t)
+    if not ok.any():
+        return np.zeros(0), np.zeros(0), np.zeros(0)
+    yaw_est = Rotation.from_matrix(run.odom_R_world_base[ok]).as_euler("ZYX")[:, 0]
+    yaw_true = Rotation.from_matrix(run.R_world_base[idx]).as_euler("ZYX")[:, 0]
+    yaw_err = np.degrees(np.angle(np.exp(1j * (yaw_est - yaw_true))))
+    pos_err = np.linalg.norm(run.odom_position[ok, :2] - run.position[idx, :2], axis=1)
+    return run.odom_t[ok], yaw_err, pos_err
+
+
+def _stat(values: np.ndarray, q: float | None = None) -> float | None:
+    if not len(values):
+        return None
+    return float(np.median(values) if q is None else np.percentile(values, q))
 
 
 def summarize(run: RunData, scene: Scene, crashed: bool = False, **extra) -> dict:
-    """The summary.json fields of issue 5 (plus whatever the caller adds: wall time, seed, ...);
-    `crashed`: a crash seen outside the bag (the simulator's log or exit)."""
+    """The summary.json fields (README, "The main job"), plus what the caller adds (wall time,
+    seed, ...); ``crashed``: a crash seen outside the bag (the simulator's log or exit)."""
     xy = run.position[:, :2]
     _, err = attitude_errors_deg(run)
+    _, yaw_err, pos_err = odometry_errors(run)
     summary = {
         "mission_complete": run.mission_complete,
         "crashed": run.crashed or crashed,
@@ -116,65 +66,41 @@ def summarize(run: RunData, scene: Scene, crashed: bool = False, **extra) -> dic
         "distance_flown_m": float(np.linalg.norm(np.diff(run.position, axis=0), axis=1).sum()),
         "vision_frames": int(len(run.vision_t)),
         "vision_rejected": int((~run.vision_accepted).sum()),
-        "attitude_error_median_deg": float(np.median(err)) if len(err) else None,
-        "attitude_error_p99_deg": float(np.percentile(err, 99)) if len(err) else None,
+        "attitude_error_median_deg": _stat(err),
+        "attitude_error_p99_deg": _stat(err, 99),
         "max_lateral_deviation_m": float(np.max(scene.lateral_deviation(xy))),
         "min_wall_clearance_m": float(np.min(scene.wall_clearance(xy))),
+        "render_failures": run.render_failures,
+        "lockstep_timeouts": int(run.simulator.get("lockstep_timeouts", 0)),
+        "setpoints_rejected": int(run.simulator.get("setpoints_rejected", 0)),
+        "odom_yaw_error_final_deg": float(yaw_err[-1]) if len(yaw_err) else None,
+        "odom_yaw_error_max_deg": float(np.max(np.abs(yaw_err))) if len(yaw_err) else None,
+        "odom_position_error_final_m": float(pos_err[-1]) if len(pos_err) else None,
+        "noise_profile": run.simulator.get("noise_profile"),
+        "heading_source": run.planner.get("heading_source"),
         "scene": scene.name,
         "recorded_counts": run.counts,
     }
     summary.update(extra)
-    if "wall_time_s" in summary and summary["wall_time_s"]:
+    if summary.get("wall_time_s"):
         summary["real_time_factor"] = summary["sim_time_s"] / summary["wall_time_s"]
     return summary
 
 
-def plot_trajectory(run: RunData, scene: Scene, path: Path) -> None:
-    """Top view: walls, the flown path, the setpoints and the turn point."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(10, 8))
-    for seg in scene.wall_segments():
-        ax.plot(seg[:, 0], seg[:, 1], "k-", lw=2)
-    ax.plot(run.position[:, 0], run.position[:, 1], "b-", lw=1, label="flown (ground truth)")
-    ax.plot(run.setpoint[:, 0], run.setpoint[:, 1], "r.", ms=4, label="setpoints")
-    if run.turn_position is not None:
-        ax.plot(*run.turn_position[:2], "g*", ms=16, label="turn taken")
-    ax.set_aspect("equal")
-    ax.set_xlabel("x world [m]")
-    ax.set_ylabel("y world [m]")
-    ax.set_title(f"{scene.name}: top view")
-    ax.legend(loc="best")
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+def _strict(value):
+    """NaN and infinities as null, recursively: summary.json is strict JSON."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _strict(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_strict(v) for v in value]
+    return value
 
 
-def plot_errors(run: RunData, scene: Scene, path: Path) -> None:
-    """Attitude error of the vision and lateral deviation against time."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    t_err, err = attitude_errors_deg(run)
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
-    a1.plot(t_err, err, "b.-", label="accepted estimates")
-    rejected = run.vision_t[~run.vision_accepted]
-    if len(rejected):
-        a1.plot(rejected, np.zeros_like(rejected), "rx", label="rejected frames")
-    a1.set_ylabel("attitude error [deg]")
-    a1.legend(loc="best")
-    a1.grid(alpha=0.3)
-    a2.plot(run.t, scene.lateral_deviation(run.position[:, :2]), "k-")
-    a2.set_ylabel("lateral deviation [m]")
-    a2.set_xlabel("sim time [s]")
-    a2.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+def write_summary(path: Path, summary: dict) -> None:
+    """summary.json as strict JSON (``null`` where a figure is undefined, never NaN)."""
+    Path(path).write_text(json.dumps(_strict(summary), indent=2, allow_nan=False) + "\n")
 
 
 def write_report(bag: Path, scene_name: str, crashed: bool = False, **extra) -> dict:
@@ -182,10 +108,10 @@ def write_report(bag: Path, scene_name: str, crashed: bool = False, **extra) -> 
     bag = Path(bag)
     scene = load_scene(scene_name)
     run = read_run(bag)
-    summary = summarize(run, scene, crashed, **extra)
-    (bag / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    summary = _strict(summarize(run, scene, crashed, **extra))
+    write_summary(bag / "summary.json", summary)
     plot_trajectory(run, scene, bag / "trajectory.png")
-    plot_errors(run, scene, bag / "errors.png")
+    plot_errors(run, scene, bag / "errors.png", attitude_errors_deg(run), odometry_errors(run))
     return summary
 
 
@@ -201,3 +127,7 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     print(json.dumps(summary, indent=2))
     return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

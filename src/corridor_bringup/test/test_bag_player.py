@@ -14,6 +14,7 @@ from sensor_msgs.msg import Image
 
 from corridor_bringup.bag import RunBag
 from corridor_bringup.bag_player import BagPlayer, main, parse_remap
+from corridor_bringup.playback import Pacer
 
 TS = get_typestore(Stores.ROS2_JAZZY)
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
@@ -111,8 +112,18 @@ def test_rate_factor_paces_bag_time(ros, bag):
     ctx, executor, nodes = ros
     listener(ctx, executor, nodes, {"/odom": Odometry})
     _, elapsed = play(ctx, executor, nodes, bag, rate=2.0, topics=["/odom"])
-    # The bag spans 0.98 s: at 2x that is 0.49 s of wall time.
-    assert 0.45 < elapsed - 0.3 < 0.8
+    # The bag spans 0.98 s: at 2x that is at least 0.49 s of wall time (a lower bound only: an
+    # upper one would be a timing assertion; Pacer's schedule is checked exactly below).
+    assert elapsed - 0.3 > 0.45
+
+
+def test_pacer_schedules_bag_time_at_the_rate():
+    pacer = Pacer(rate=2.0)
+    assert pacer.delay_s(1_000_000_000, wall_now_s=10.0) == 0.0       # the first message sets the origin
+    assert pacer.delay_s(1_980_000_000, wall_now_s=10.1) == pytest.approx(0.39)
+    pacer.shift(0.25)                                                  # a reply wait is not bag time
+    assert pacer.delay_s(1_980_000_000, wall_now_s=10.1) == pytest.approx(0.64)
+    assert Pacer(rate=0.0).delay_s(5, wall_now_s=0.0) == 0.0
 
 
 def test_topic_filter_and_remap(ros, bag):

@@ -1,0 +1,110 @@
+"""The run's node processes: each started through scripts/run_node.sh (`ros2 run` on a
+real ROS install) with its package's params file and the run's overrides, and stopped
+so that nothing in flight is lost."""
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from corridor_bringup.monitor import MonitorNode
+from corridor_bringup.run_options import NODES, RunOptions
+from fisheye_camera.contract import CAMERA_INFO, GROUND_TRUTH, IMAGE, ODOM, SETPOINT, VP_STATUS
+from fisheye_camera.share import share_dir
+
+SETTLE_S = 1.0
+"""After the simulator stops: time for what is in flight to arrive (a node that exits drops
+the reliable samples not yet acknowledged)."""
+
+CHAIN = ((GROUND_TRUTH, 0, 2), (ODOM, 0, 3), (IMAGE, 1, 2), (CAMERA_INFO, 1, 2), (VP_STATUS, 1, 3), (SETPOINT, 1, 1))
+"""(topic, publishers, subscribers) in the graph before the simulator may publish t_0: the
+monitor and the recorder subscribe too."""
+
+
+@dataclass
+class Child:
+    name: str
+    proc: subprocess.Popen
+    log: Path
+
+
+def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:
+    """Each node's parameters for this run (its params file holds the rest), then --param.
+    The scene, the image size and the vision period are set here once and handed to every
+    node that needs them."""
+    sim = {"use_sim_time": "true"}
+    scene, period = opts.scene_name, opts.vision_period_s
+    values = {
+        "recorder_node": {**sim, "bag_path": bag},
+        "planner_node": {**sim, "scene": scene},
+        "vp_attitude_node": {**sim},
+        "render_node": {**sim, "scene": scene, "vision_period_s": period, "width": opts.width, "height": opts.height},
+        # Each node has its own executor here: the simulator may publish 10 periods per callback.
+        # A new participant's endpoints take a while to match every reader (the recorder has 11)
+        # on a busy machine: a longer settle before t_0 than in-process tests need.
+        "dynamics_node": {"scene": scene, "vision_period_s": period, "seed": opts.seed,
+                          "max_periods_per_callback": 10, "startup_settle_s": 3.0},
+    }
+    for exe, extra in opts.params.items():
+        values[exe].update(extra)
+    return values
+
+
+def start_nodes(opts: RunOptions, bag: Path, log_dir: Path, monitor: MonitorNode, env: dict[str, str]) -> list[Child]:
+    """Every node through run_node.sh; the simulator once the vision chain is up."""
+    values = run_parameters(opts, bag)
+    children: list[Child] = []
+    for exe, pkg in NODES:
+        # Node-scoped, or the params file's node-scoped value would win over a plain -p.
+        overrides = [a for k, v in values[exe].items() for a in ("-p", f"{exe}:{k}:={v}")]
+        if exe == "dynamics_node":
+            wait_for_chain(monitor, children, opts.startup_timeout_s)
+        log = log_dir / f"{exe}.log"
+        params = share_dir(pkg) / "config" / f"{exe}.yaml"
+        with log.open("w") as out:
+            proc = subprocess.Popen([opts.run_node, pkg, exe, "--ros-args", "--params-file", str(params), *overrides],
+                                    stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                    start_new_session=True, env=env)
+        children.append(Child(exe, proc, log))
+        print(f"[sim] started {exe} (pid {proc.pid}), log {log}", flush=True)
+    return children
+
+
+def wait_for_chain(monitor: MonitorNode, children: list[Child], timeout_s: float) -> None:
+    """Until every node of the lockstep chain is in the graph (or a child died, or the timeout)."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline and all(c.proc.poll() is None for c in children):
+        if all(monitor.count_publishers(t) >= pubs and monitor.count_subscribers(t) >= subs
+               for t, pubs, subs in CHAIN):
+            return
+        monitor.spin_once(0.1)
+    print("[sim] warning: the vision chain is not complete in the ROS graph; starting the simulator anyway",
+          file=sys.stderr)
+
+
+def stop(children: list[Child], monitor: MonitorNode, timeout_s: float = 10.0) -> list[str]:
+    """SIGINT the simulator (the source of all traffic), let what is in flight arrive, then the
+    other nodes, the recorder last; SIGKILL whatever is still there after ``timeout_s``.
+    Returns the names of the nodes that had to be killed."""
+    simulator = [c for c in children if c.name == "dynamics_node"]
+    recorder = [c for c in children if c.name == "recorder_node"]
+    others = [c for c in children if c not in simulator + recorder]
+    killed = []
+    for group in (simulator, others, recorder):
+        for c in group:
+            if c.proc.poll() is None:
+                c.proc.send_signal(signal.SIGINT)
+        deadline = time.monotonic() + timeout_s
+        for c in group:
+            try:
+                c.proc.wait(max(0.1, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                c.proc.kill()
+                c.proc.wait()
+                killed.append(c.name)
+        if group is simulator:
+            monitor.drain(SETTLE_S)
+    return killed

@@ -1,0 +1,131 @@
+"""The run supervisor's command line, checked before anything starts (no ROS).
+
+Every user error (a bad option value, a bad scene file, a bad --param) becomes one
+line and exit code 2 (``UsageError``), so no node starts on input it cannot fly and
+no traceback reaches the console.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from corridor_world.scene import Scene, load_scene
+
+NODES = (("recorder_node", "corridor_bringup"), ("planner_node", "setpoint_planner"),
+         ("vp_attitude_node", "vp_attitude"), ("render_node", "fisheye_render"), ("dynamics_node", "quad_dynamics"))
+"""(executable, package) in start order: the recorder first; the simulator (the clock and
+the lockstep) last."""
+
+PHYSICS_STEP_NS = 1_000_000
+"""The vision period must be a whole number of physics steps (quad_dynamics, 1 ms)."""
+
+MIN_SIZE, MAX_SIZE = 32, 4096
+
+
+class UsageError(ValueError):
+    """A user error: one line, exit code 2, nothing started."""
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    """A checked run: what sim.sh hands to every node."""
+
+    scene_name: str
+    scene: Scene
+    seed: int
+    duration_s: float
+    vision_period_s: float
+    width: int
+    height: int
+    out: Path
+    name: str
+    params: dict[str, dict[str, str]]
+    startup_timeout_s: float
+    run_node: str
+
+
+def parse_resolution(text: str) -> tuple[int, int]:
+    """'WxH' -> (W, H); the image circle fits the height, so W >= H."""
+    parts = text.lower().split("x")
+    if len(parts) != 2 or not all(p.isdigit() for p in parts):
+        raise UsageError(f"--resolution {text!r}: expected WxH in pixels, e.g. 640x480")
+    width, height = int(parts[0]), int(parts[1])
+    if not (MIN_SIZE <= height <= width <= MAX_SIZE):
+        raise UsageError(f"--resolution {text!r}: need {MIN_SIZE} <= height <= width <= {MAX_SIZE} "
+                         "(the image circle is inscribed in the height)")
+    return width, height
+
+
+def parse_params(items: list[str]) -> dict[str, dict[str, str]]:
+    """NODE:NAME:=VALUE overrides, by node."""
+    names = [n for n, _ in NODES]
+    out: dict[str, dict[str, str]] = {}
+    for item in items:
+        exe, _, rest = item.partition(":")
+        name, sep, value = rest.partition(":=")
+        if not sep or not name or exe not in names:
+            raise UsageError(f"--param {item!r}: expected NODE:NAME:=VALUE, NODE one of {', '.join(names)}")
+        out.setdefault(exe, {})[name] = value
+    return out
+
+
+def _positive(value: float, option: str) -> float:
+    if not (math.isfinite(value) and value > 0.0):
+        raise UsageError(f"{option} {value}: must be a positive number of seconds")
+    return value
+
+
+def check(args: argparse.Namespace) -> RunOptions:
+    """The parsed command line as RunOptions, or UsageError naming the first bad value."""
+    width, height = parse_resolution(args.resolution)
+    if not 0 <= args.seed < 2**32:
+        raise UsageError(f"--seed {args.seed}: must be in 0 .. 2^32 - 1")
+    duration = _positive(args.duration, "--duration")
+    period = _positive(args.vision_period, "--vision-period")
+    if round(period * 1e9) % PHYSICS_STEP_NS:
+        raise UsageError(f"--vision-period {period}: must be a whole number of 1 ms physics steps")
+    if period > duration:
+        raise UsageError(f"--vision-period {period} is longer than --duration {duration}: no vision instant")
+    _positive(args.startup_timeout, "--startup-timeout")
+    try:
+        scene = load_scene(args.scene)
+    except ValueError as exc:
+        raise UsageError(f"--scene {args.scene}: {' '.join(str(exc).split())}") from exc
+    name = args.name or ""
+    if "/" in name:
+        raise UsageError(f"--name {name!r}: a folder name, without '/'")
+    return RunOptions(scene_name=args.scene, scene=scene, seed=args.seed, duration_s=duration,
+                      vision_period_s=period, width=width, height=height, out=Path(args.out), name=name,
+                      params=parse_params(args.param), startup_timeout_s=args.startup_timeout,
+                      run_node=args.run_node)
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse whose errors are UsageError (one line), not usage text and SystemExit."""
+
+    def error(self, message: str) -> None:
+        raise UsageError(message)
+
+
+def parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="sim.sh", description="Fly the corridor mission and record it.",
+                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    p.add_argument("--scene", default="two_corridors", help="scene name or path (corridor_world scene file)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the simulator's sensor noise")
+    p.add_argument("--duration", type=float, default=150.0, help="sim seconds at most, as the seed")
+    p.add_argument("--vision-period", type=float, default=1.0, help="sim seconds between vision instants")
+    p.add_argument("--resolution", default="640x480", help="fisheye image WxH, W >= H")
+    p.add_argument("--out", default="bags", help="folder of the run folders")
+    p.add_argument("--name", default="", help="run folder name; empty: <date>-<time>_<scene>_seed<N>")
+    p.add_argument("--param", action="append", default=[], metavar="NODE:NAME:=VALUE",
+                   help="override one node parameter, e.g. planner_node:step_m:=0.5 (repeatable)")
+    p.add_argument("--startup-timeout", type=float, default=60.0, help="wall seconds for the nodes to come up")
+    p.add_argument("--run-node", required=True, help=argparse.SUPPRESS)  # sim.sh passes scripts/run_node.sh
+    return p
+
+
+def parse(argv: list[str] | None) -> RunOptions:
+    """sim.sh's arguments, checked; UsageError on the first bad one."""
+    return check(parser().parse_args(argv))

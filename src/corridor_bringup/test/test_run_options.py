@@ -1,0 +1,55 @@
+"""sim.sh's options are checked before anything starts: one line, UsageError (exit 2)."""
+import pytest
+
+from corridor_bringup.run_options import UsageError, parse, parse_resolution
+
+BASE = ["--run-node", "run_node.sh"]
+
+
+def test_defaults_are_the_seed_mission():
+    opts = parse(BASE)
+    assert (opts.width, opts.height, opts.seed, opts.duration_s, opts.vision_period_s) == (640, 480, 0, 150.0, 1.0)
+    assert opts.scene.name == "two_corridors" and len(opts.scene.corridors) == 2
+
+
+@pytest.mark.parametrize("text, size", [("640x480", (640, 480)), ("320X240", (320, 240)), ("64x64", (64, 64))])
+def test_resolution_parses(text, size):
+    assert parse_resolution(text) == size
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (["--resolution", "abc"], "expected WxH"),
+    (["--resolution", "0x0"], "height <= width"),
+    (["--resolution", "100x200"], "height <= width"),
+    (["--resolution", "640x480x3"], "expected WxH"),
+    (["--seed", "-1"], "--seed -1"),
+    (["--seed", "x"], "invalid int"),
+    (["--vision-period", "0"], "--vision-period"),
+    (["--vision-period", "0.0005"], "1 ms physics steps"),
+    (["--vision-period", "nan"], "--vision-period"),
+    (["--duration", "-5"], "--duration"),
+    (["--duration", "0.5"], "longer than --duration"),
+    (["--scene", "no_such_scene"], "scene file not found"),
+    (["--param", "planner_node:step_m"], "NODE:NAME:=VALUE"),
+    (["--param", "ghost_node:x:=1"], "NODE one of"),
+    (["--name", "a/b"], "without '/'"),
+])
+def test_bad_values_are_one_line_usage_errors(argv, fragment):
+    with pytest.raises(UsageError) as info:
+        parse(BASE + argv)
+    message = str(info.value)
+    assert fragment in message and "\n" not in message
+
+
+def test_a_bad_scene_file_is_one_line(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("width: [unclosed\n")
+    with pytest.raises(UsageError) as info:
+        parse(BASE + ["--scene", str(bad)])
+    assert "not valid YAML" in str(info.value) and "\n" not in str(info.value)
+
+
+def test_params_are_grouped_by_node():
+    opts = parse(BASE + ["--param", "planner_node:step_m:=0.5", "--param", "planner_node:align_deg:=2",
+                         "--param", "dynamics_node:seed:=4"])
+    assert opts.params == {"planner_node": {"step_m": "0.5", "align_deg": "2"}, "dynamics_node": {"seed": "4"}}

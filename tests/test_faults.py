@@ -1,0 +1,101 @@
+"""Fault injection through ./scripts/sim.sh: bad input is refused before anything starts,
+every fault shows in summary.json and in the exit code (README, "The main job")."""
+import json
+import os
+import re
+import select
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+
+SIM = str(Path(__file__).resolve().parents[1] / "scripts" / "sim.sh")
+SMALL = ["--scene", "test_turn", "--resolution", "320x240"]
+EXIT_USAGE, EXIT_DIED, EXIT_VISION = 2, 3, 4
+
+
+def sim(args: list[str], tmp: Path, timeout: float = 240.0) -> subprocess.CompletedProcess:
+    env = {**os.environ, "TMPDIR": str(tmp)}
+    return subprocess.run([SIM, *args], capture_output=True, text=True, timeout=timeout, env=env)
+
+
+def wait_for_line(proc: subprocess.Popen, pattern: str, timeout: float) -> re.Match:
+    """The first stdout line matching ``pattern``, read with a deadline."""
+    deadline = time.monotonic() + timeout
+    buffer = ""
+    while time.monotonic() < deadline:
+        ready, _, _ = select.select([proc.stdout], [], [], 0.2)
+        if not ready:
+            continue
+        chunk = os.read(proc.stdout.fileno(), 4096).decode()
+        assert chunk, f"sim.sh ended before {pattern!r}:\n{buffer}"
+        buffer += chunk
+        if m := re.search(pattern, buffer):
+            return m
+    raise AssertionError(f"no line {pattern!r} within {timeout} s:\n{buffer}")
+
+
+# Every option's check is unit-tested in src/corridor_bringup/test/test_run_options.py; here the
+# whole path through sim.sh, for two of them.
+@pytest.mark.parametrize("args", [["--resolution", "abc"], ["--vision-period", "0"]])
+def test_bad_options_exit_2_with_one_line_and_leave_nothing(tmp_path, args):
+    run = sim([*args, "--out", str(tmp_path / "bags")], tmp_path)
+    assert run.returncode == EXIT_USAGE, run.stdout + run.stderr
+    errors = [line for line in run.stderr.splitlines() if not line.startswith("[setup]")]
+    assert len(errors) == 1 and errors[0].startswith("sim.sh: error: "), run.stderr
+    assert "Traceback" not in run.stdout + run.stderr and "[sim] started" not in run.stdout
+    assert [p.name for p in tmp_path.iterdir()] == [], "temporary folders or bags left behind"
+
+
+@pytest.mark.parametrize("corridor, fragment", [
+    ("{start: [0, 0], direction: [1, 0], length: 0}", "length"),
+    ("{start: [0, 0], direction: [1, 0], length: -70}", "length"),
+    ("{start: [0, 0], direction: [1, 0], length: [oops", "YAML"),
+])
+def test_bad_scene_files_exit_2_before_any_node(tmp_path, corridor, fragment):
+    scene = tmp_path / "bad.yaml"
+    scene.write_text(f"name: bad\nwidth: 2.0\nheight: 3.0\ncorridors:\n- {corridor}\n")
+    run = sim(["--scene", str(scene), "--out", str(tmp_path / "bags")], tmp_path)
+    assert run.returncode == EXIT_USAGE, run.stdout + run.stderr
+    errors = [line for line in run.stderr.splitlines() if not line.startswith("[setup]")]
+    assert len(errors) == 1 and fragment in errors[0], run.stderr
+    assert "[sim] started" not in run.stdout
+
+
+def test_every_render_failing_exits_4_and_counts_the_failures(tmp_path):
+    run = sim([*SMALL, "--duration", "5", "--out", str(tmp_path / "bags"), "--name", "norender",
+               "--param", "render_node:povray_executable:=/bin/false"], tmp_path)
+    assert run.returncode == EXIT_VISION, run.stdout + run.stderr
+    summary = json.loads((tmp_path / "bags" / "norender" / "summary.json").read_text())
+    instants = round(summary["sim_time_s"]) + 1  # vision every 1 s from t_0 = 0
+    assert summary["render_failures"] == instants and summary["vision_frames"] == 0
+    assert "the vision chain failed" in run.stderr and re.search(r"render failures [1-9]", run.stdout)
+    leftovers = [p.name for p in tmp_path.iterdir() if p.name != "bags"]
+    assert leftovers == [], f"temporary folders left behind: {leftovers}"
+
+
+def test_a_hung_renderer_times_out_is_killed_and_listed(tmp_path):
+    env = {**os.environ, "TMPDIR": str(tmp_path)}
+    proc = subprocess.Popen([SIM, *SMALL, "--duration", "6", "--out", str(tmp_path / "bags"), "--name", "hung",
+                             "--param", "dynamics_node:lockstep_timeout_s:=0.5"],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env)
+    try:
+        pid = int(wait_for_line(proc, r"started render_node \(pid (\d+)\)", 120)[1])
+        wait_for_line(proc, r"started dynamics_node", 120)
+        os.kill(pid, signal.SIGSTOP)
+        assert proc.wait(timeout=180) == EXIT_VISION
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    summary = json.loads((tmp_path / "bags" / "hung" / "summary.json").read_text())
+    assert summary["lockstep_timeouts"] >= 3
+    assert summary["nodes_killed_at_shutdown"] == ["render_node"]
+
+
+def test_summary_json_is_strict(tmp_path):
+    from corridor_bringup.run_report import write_summary
+
+    write_summary(tmp_path / "s.json", {"a": float("nan"), "b": [1.0, float("inf")], "c": {"d": -float("inf")}})
+    assert json.loads((tmp_path / "s.json").read_text()) == {"a": None, "b": [1.0, None], "c": {"d": None}}
