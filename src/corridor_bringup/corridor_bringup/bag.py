@@ -19,6 +19,8 @@ from rosbags.rosbag2.metadata import dump_qos_v9
 from rosbags.rosbag2.storage_mcap import McapWriter
 from rosbags.typesys import Stores, get_typestore
 
+from fisheye_camera.contract import QOS_DEPTH, cdr_stamp_ns
+
 # The contract topics of INTERFACES.md and their types.
 CONTRACT_TOPICS: dict[str, str] = {
     "/clock": "rosgraph_msgs/msg/Clock",
@@ -34,9 +36,9 @@ CONTRACT_TOPICS: dict[str, str] = {
     "/diagnostics": "diagnostic_msgs/msg/DiagnosticArray",
 }
 
-# Reliable, volatile, keep-last 10: what every contract publisher offers.
+# Reliable, volatile, keep-last QOS_DEPTH: what every contract publisher offers (fisheye_camera.ros.QOS).
 CONTRACT_QOS = Qos(
-    history=QosHistory.KEEP_LAST, depth=10, reliability=QosReliability.RELIABLE,
+    history=QosHistory.KEEP_LAST, depth=QOS_DEPTH, reliability=QosReliability.RELIABLE,
     durability=QosDurability.VOLATILE, deadline=QosTime(0, 0), lifespan=QosTime(0, 0),
     liveliness=QosLiveliness.AUTOMATIC, liveliness_lease_duration=QosTime(0, 0),
     avoid_ros_namespace_conventions=False,
@@ -44,15 +46,6 @@ CONTRACT_QOS = Qos(
 
 _MAGIC = b"\x89MCAP0\r\n"
 _FOOTER_WITHOUT_SUMMARY = b"\x02" + struct.pack("<QQQI", 20, 0, 0, 0) + _MAGIC
-
-
-def cdr_stamp_ns(data: bytes | memoryview) -> int:
-    """The leading builtin_interfaces/Time of a little-endian CDR message, in ns.
-
-    Every contract message starts with one: std_msgs/Header.stamp, or Clock.clock.
-    """
-    sec, nanosec = struct.unpack_from("<iI", data, 4)
-    return sec * 1_000_000_000 + nanosec
 
 
 class _ChunkSafeMcapWriter(McapWriter):

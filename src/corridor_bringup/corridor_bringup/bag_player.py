@@ -1,4 +1,4 @@
-"""bag_player: publish a recorded bag's topics with their recorded stamps (issue 6).
+"""bag_player: publish a recorded bag's topics with their recorded stamps (docs/INTERFACES.md, "Bags").
 
 `ros2 bag play` is missing with the pip wheels. Every message once, in log-time order, stamps
 unchanged; /clock from the bag's time; --rate or as fast as possible; --topics; --remap;
@@ -18,13 +18,16 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from rosbags.highlevel import AnyReaderError
 from rosbags.rosbag2 import ReaderError
 
-from corridor_bringup.bag import CONTRACT_TOPICS, cdr_stamp_ns
+from corridor_bringup.bag import CONTRACT_TOPICS
 from corridor_bringup.playback import Pacer, bag_topics, read_messages
 from corridor_bringup.recorder_node import message_class
+from fisheye_camera.contract import cdr_stamp_ns
+from fisheye_camera.ros import QOS
 
+# Keep-all on the player's side: replayed as fast as possible, nothing may be dropped before a
+# reader takes it. Readers use the contract's profile.
 PUB_QOS = QoSProfile(history=HistoryPolicy.KEEP_ALL, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.VOLATILE)
-SUB_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 
 
 class BagPlayer(Node):
@@ -56,7 +59,7 @@ class BagPlayer(Node):
             if reply_type is None:
                 raise ValueError(f"--wait-for {wait_for}: unknown type (not a contract topic, not in the bag)")
             self.create_subscription(message_class(reply_type), wait_for,
-                                     lambda raw: self.replies.add(cdr_stamp_ns(raw)), SUB_QOS, raw=True)
+                                     lambda raw: self.replies.add(cdr_stamp_ns(raw)), QOS, raw=True)
         self.published = dict.fromkeys(self.topics, 0)
         self.reply_timeouts = 0
 

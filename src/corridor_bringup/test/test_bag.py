@@ -8,7 +8,8 @@ from mcap.reader import make_reader
 from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 
-from corridor_bringup.bag import CONTRACT_TOPICS, RunBag, cdr_stamp_ns
+from corridor_bringup.bag import CONTRACT_TOPICS, RunBag
+from fisheye_camera.contract import cdr_stamp_ns
 
 TS = get_typestore(Stores.ROS2_JAZZY)
 Time = TS.types["builtin_interfaces/msg/Time"]
