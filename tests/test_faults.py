@@ -3,13 +3,12 @@ every fault shows in summary.json and in the exit code (README, "The main job").
 import json
 import os
 import re
-import select
 import signal
 import subprocess
-import time
 from pathlib import Path
 
 import pytest
+from sim_helpers import wait_for_line
 
 SIM = str(Path(__file__).resolve().parents[1] / "scripts" / "sim.sh")
 SMALL = ["--scene", "test_turn", "--resolution", "320x240"]
@@ -19,22 +18,6 @@ EXIT_USAGE, EXIT_DIED, EXIT_VISION = 2, 3, 4
 def sim(args: list[str], tmp: Path, timeout: float = 240.0) -> subprocess.CompletedProcess:
     env = {**os.environ, "TMPDIR": str(tmp)}
     return subprocess.run([SIM, *args], capture_output=True, text=True, timeout=timeout, env=env)
-
-
-def wait_for_line(proc: subprocess.Popen, pattern: str, timeout: float) -> re.Match:
-    """The first stdout line matching ``pattern``, read with a deadline."""
-    deadline = time.monotonic() + timeout
-    buffer = ""
-    while time.monotonic() < deadline:
-        ready, _, _ = select.select([proc.stdout], [], [], 0.2)
-        if not ready:
-            continue
-        chunk = os.read(proc.stdout.fileno(), 4096).decode()
-        assert chunk, f"sim.sh ended before {pattern!r}:\n{buffer}"
-        buffer += chunk
-        if m := re.search(pattern, buffer):
-            return m
-    raise AssertionError(f"no line {pattern!r} within {timeout} s:\n{buffer}")
 
 
 # Every option's check is unit-tested in src/corridor_bringup/test/test_run_options.py; here the

@@ -7,6 +7,8 @@ import subprocess
 import time
 from pathlib import Path
 
+from sim_helpers import wait_for_line
+
 SIM = str(Path(__file__).resolve().parents[1] / "scripts" / "sim.sh")
 SMALL = ["--resolution", "320x240"]
 
@@ -44,20 +46,19 @@ def test_a_crash_exits_1_and_is_summarised(tmp_path):
     assert summary["crashed"] and not summary["mission_complete"]
 
 
-def test_a_node_that_dies_exits_2(tmp_path):
+def test_a_node_that_dies_exits_3(tmp_path):
     proc = subprocess.Popen([SIM, "--scene", "test_turn", *SMALL, "--duration", "60", "--out", str(tmp_path),
-                             "--name", "died"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    pid = None
-    for line in proc.stdout:
-        if m := re.search(r"started vp_attitude_node \(pid (\d+)\)", line):
-            pid = int(m.group(1))
-        if line.startswith("[sim] started dynamics_node"):  # the chain is up: the flight begins
-            break
-    assert pid is not None
-    time.sleep(3.0)
-    os.kill(pid, signal.SIGKILL)
-    out = proc.stdout.read()
-    assert proc.wait(timeout=120) == 2, out
-    assert "vp_attitude_node died" in out
+                             "--name", "died"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    try:
+        pid = int(wait_for_line(proc, r"started vp_attitude_node \(pid (\d+)\)", 120)[1])
+        wait_for_line(proc, r"started dynamics_node", 120)  # the chain is up: the flight begins
+        time.sleep(3.0)
+        os.kill(pid, signal.SIGKILL)
+        out, _ = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 3, out
+    assert b"vp_attitude_node died" in out
     summary = json.loads((tmp_path / "died" / "summary.json").read_text())
     assert summary["processes_died"] == ["vp_attitude_node"]

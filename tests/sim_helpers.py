@@ -1,0 +1,22 @@
+"""Helpers of the sim.sh tests (not a test module)."""
+import os
+import re
+import select
+import subprocess
+import time
+
+
+def wait_for_line(proc: subprocess.Popen, pattern: str, timeout: float) -> re.Match:
+    """The first stdout line matching ``pattern``, read with a deadline."""
+    deadline = time.monotonic() + timeout
+    buffer = ""
+    while time.monotonic() < deadline:
+        ready, _, _ = select.select([proc.stdout], [], [], 0.2)
+        if not ready:
+            continue
+        chunk = os.read(proc.stdout.fileno(), 4096).decode()
+        assert chunk, f"sim.sh ended before {pattern!r}:\n{buffer}"
+        buffer += chunk
+        if m := re.search(pattern, buffer):
+            return m
+    raise AssertionError(f"no line {pattern!r} within {timeout} s:\n{buffer}")
