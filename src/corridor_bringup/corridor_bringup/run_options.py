@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from corridor_world.scene import Scene, load_scene
+from fisheye_camera.share import run_defaults
 
 NODES = (("recorder_node", "corridor_bringup"), ("planner_node", "setpoint_planner"),
          ("vp_attitude_node", "vp_attitude"), ("render_node", "fisheye_render"), ("dynamics_node", "quad_dynamics"))
@@ -110,13 +111,14 @@ class _Parser(argparse.ArgumentParser):
 
 
 def parser() -> argparse.ArgumentParser:
+    run = run_defaults()
     p = _Parser(prog="sim.sh", description="Fly the corridor mission and record it.",
                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    p.add_argument("--scene", default="two_corridors", help="scene name or path (corridor_world scene file)")
+    p.add_argument("--scene", default=run["scene"], help="scene name or path (corridor_world scene file)")
     p.add_argument("--seed", type=int, default=0, help="seed of the simulator's sensor noise")
     p.add_argument("--duration", type=float, default=150.0, help="sim seconds at most, as the seed")
-    p.add_argument("--vision-period", type=float, default=1.0, help="sim seconds between vision instants")
-    p.add_argument("--resolution", default="640x480", help="fisheye image WxH, W >= H")
+    p.add_argument("--vision-period", type=float, default=run["vision_period_s"], help="sim seconds between vision instants")
+    p.add_argument("--resolution", default=f"{run['width']}x{run['height']}", help="fisheye image WxH, W >= H")
     p.add_argument("--out", default="bags", help="folder of the run folders")
     p.add_argument("--name", default="", help="run folder name; empty: <date>-<time>_<scene>_seed<N>")
     p.add_argument("--param", action="append", default=[], metavar="NODE:NAME:=VALUE",

@@ -12,7 +12,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from .contract import QOS_DEPTH, from_ns, to_ns
-from .share import share_dir
+from .share import run_defaults, share_dir
 
 QOS = QoSProfile(depth=QOS_DEPTH, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 """The one QoS profile of every contract topic (docs/INTERFACES.md, "QoS")."""
@@ -53,9 +53,11 @@ def yaml_defaults(package: str, node_name: str) -> dict:
     return yaml.safe_load(path.read_text())[node_name]["ros__parameters"]
 
 
-def declare_from_yaml(node: Node, package: str) -> dict:
-    """Declare every parameter of the node's installed YAML; return their values."""
-    defaults = yaml_defaults(package, node.get_name())
+def declare_from_yaml(node: Node, package: str, run: tuple[str, ...] = ()) -> dict:
+    """Declare every parameter of the node's installed YAML, and the ``run`` settings it needs
+    (scene, width, height, vision_period_s) with the run's defaults; return their values."""
+    shared = run_defaults()
+    defaults = {**{k: shared[k] for k in run}, **yaml_defaults(package, node.get_name())}
     node.declare_parameters("", list(defaults.items()))
     return {name: node.get_parameter(name).value for name in defaults}
 
