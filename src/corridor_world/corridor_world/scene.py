@@ -1,10 +1,12 @@
 """The corridor world: the one place where walls are (pure Python, no ROS).
 
 A scene YAML file (format in the package README) lists axis-aligned corridor
-segments joined by right-angle turns (the seed's scenario, §5.3) and where the
-decorations stand. The free space is the union of the corridor rectangles;
-the walls are the boundary of that union. quad_dynamics (range sensor,
-collisions), setpoint_planner and the POV-Ray generator all read it here.
+segments joined by right-angle turns (the seed's scenario, §5.3), where the
+decorations stand on the walls, and the dressing (``elements``): blinds, props,
+buildings and trees outside, the sun, a user's own POV-Ray include. The free
+space is the union of the corridor rectangles; the walls are the boundary of
+that union. quad_dynamics (range sensor, collisions), setpoint_planner and the
+POV-Ray generator all read it here; ``validate`` refuses a bad file on load.
 """
 from __future__ import annotations
 
@@ -18,8 +20,12 @@ import yaml
 
 from fisheye_camera.share import share_dir
 
-_EPS = 1e-9
-_SIDES = ("left", "right")
+from . import elements as el
+from . import validate
+from .elements import Blinds, ExteriorObject, Prop, Sun
+from .geometry import EPS as _EPS
+from .geometry import as_points as _as_points
+from .geometry import union_boundary
 
 
 @dataclass(frozen=True)
@@ -41,14 +47,15 @@ class CorridorDecor:
     """Decorations of one corridor, as along-corridor distances from its start.
 
     Painted walls (``wall_colours`` cycled every ``panel_length``) and doors
-    are on the side opposite ``window_side``; windows (with vertical-slat
-    blinds) and columns on ``window_side``.
+    are on the side opposite ``window_side``; windows (``blinds[k]`` across
+    window k, None for none) and columns on ``window_side``.
     """
 
     window_side: str
     doors: tuple[float, ...] = ()
     windows: tuple[tuple[float, float], ...] = ()
     columns: tuple[float, ...] = ()
+    blinds: tuple[Blinds | None, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -65,6 +72,24 @@ class Scene:
     materials: dict = field(default_factory=dict)
     wall_colours: tuple[str, ...] = ("purple", "white", "green")
     panel_length: float = 4.0
+    props: tuple[Prop, ...] = ()
+    exterior: tuple[ExteriorObject, ...] = ()
+    sun: Sun | None = None
+    include_sdl: Path | None = None
+
+    @property
+    def outdoor(self) -> bool:
+        """Windows open onto the outside (sky, ground, ``exterior``) when there is an
+        exterior or a sun; otherwise they are bright panes (the seed's look)."""
+        return bool(self.exterior) or self.sun is not None
+
+    def corridor_rectangles(self) -> list[np.ndarray]:
+        """(4, 2) world corners of each corridor rectangle, counter-clockwise."""
+        out = []
+        for c, (a0, a1, b0, b1) in zip(self.corridors, self.corridor_bounds()):
+            out.append(np.array([c.start + a * c.direction + b * c.perp
+                                 for a, b in ((a0, b0), (a1, b0), (a1, b1), (a0, b1))]))
+        return out
 
     def corridor_bounds(self) -> np.ndarray:
         """(M, 4) [a0, a1, b0, b1] of each corridor rectangle in its own frame."""
@@ -91,7 +116,7 @@ class Scene:
     def wall_segments(self) -> np.ndarray:
         """(N, 2, 2) wall segments: the boundary of the union of corridor rectangles."""
         if "_walls" not in self.__dict__:
-            object.__setattr__(self, "_walls", _union_boundary(self))
+            object.__setattr__(self, "_walls", union_boundary(self.corridor_rectangles(), self._inside_each))
         return self.__dict__["_walls"]
 
     def inside(self, xy) -> bool | np.ndarray:
@@ -162,69 +187,6 @@ class Scene:
         return bool(np.linalg.norm(w - s[:, None] * e, axis=-1).min() <= tol)
 
 
-def _as_points(xy) -> tuple[np.ndarray, bool]:
-    pts = np.asarray(xy, dtype=float)
-    single = pts.ndim == 1
-    return pts.reshape(-1, 2), single
-
-
-def _union_boundary(scene: Scene) -> np.ndarray:
-    """Boundary of the union of the corridor rectangles as merged segments.
-
-    Each rectangle edge is split at every other rectangle's edge coordinates;
-    a piece is a wall when exactly one of its two sides is free space.
-    """
-    rects = []
-    for i, (a0, a1, b0, b1) in enumerate(scene.corridor_bounds()):
-        c = scene.corridors[i]
-        corners = [c.start + a * c.direction + b * c.perp for a, b in ((a0, b0), (a1, b0), (a1, b1), (a0, b1))]
-        rects.append(np.array(corners))
-    xs = np.unique(np.round(np.concatenate([r[:, 0] for r in rects]), 9))
-    ys = np.unique(np.round(np.concatenate([r[:, 1] for r in rects]), 9))
-    pieces = []
-    for r in rects:
-        for k in range(4):
-            p, q = r[k], r[(k + 1) % 4]
-            horizontal = abs(p[1] - q[1]) < _EPS
-            lo, hi = sorted((p[0], q[0]) if horizontal else (p[1], q[1]))
-            cuts = xs if horizontal else ys
-            stops = [lo] + [v for v in cuts if lo + _EPS < v < hi - _EPS] + [hi]
-            for s0, s1 in zip(stops[:-1], stops[1:]):
-                if horizontal:
-                    a, b = np.array([s0, p[1]]), np.array([s1, p[1]])
-                else:
-                    a, b = np.array([p[0], s0]), np.array([p[0], s1])
-                mid = (a + b) / 2.0
-                n = np.array([0.0, 1.0]) if horizontal else np.array([1.0, 0.0])
-                probe = np.array([mid + 1e-6 * n, mid - 1e-6 * n])
-                free = scene._inside_each(probe, tol=0.0).any(axis=0)
-                if free[0] != free[1]:
-                    pieces.append((a, b))
-    return _merge_collinear(pieces)
-
-
-def _merge_collinear(pieces: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
-    """Merge duplicate and touching collinear axis-aligned pieces."""
-    groups: dict[tuple[bool, float], list[tuple[float, float]]] = {}
-    for a, b in pieces:
-        horizontal = abs(a[1] - b[1]) < _EPS
-        key = (horizontal, round(float(a[1] if horizontal else a[0]), 9))
-        lo, hi = sorted((a[0], b[0]) if horizontal else (a[1], b[1]))
-        groups.setdefault(key, []).append((lo, hi))
-    out = []
-    for (horizontal, c), spans in sorted(groups.items()):
-        spans.sort()
-        merged = [list(spans[0])]
-        for lo, hi in spans[1:]:
-            if lo <= merged[-1][1] + 1e-9:
-                merged[-1][1] = max(merged[-1][1], hi)
-            else:
-                merged.append([lo, hi])
-        for lo, hi in merged:
-            out.append([[lo, c], [hi, c]] if horizontal else [[c, lo], [c, hi]])
-    return np.array(out, dtype=float)
-
-
 def _scene_dir() -> Path:
     """Installed share/corridor_world/scenes, or the package source dir when not installed."""
     return share_dir("corridor_world") / "scenes"
@@ -237,89 +199,85 @@ def scene_path(name_or_path: str) -> Path:
 
 
 def load_scene(name_or_path: str) -> Scene:
-    """Load a scene by name (``<share>/corridor_world/scenes/<name>.yaml``) or path."""
+    """Load a scene by name (``<share>/corridor_world/scenes/<name>.yaml``) or path.
+
+    Every fault of the file is a ValueError whose message is one line naming the file."""
     path = scene_path(name_or_path)
     if not path.is_file():
         raise ValueError(f"scene file not found: {path}")
     try:
         data = yaml.safe_load(path.read_text())
     except yaml.YAMLError as exc:
-        raise ValueError(f"scene file {path} is not valid YAML: {exc}") from exc
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        raise ValueError(f"scene file {path}: not valid YAML: {getattr(exc, 'problem', None) or exc}{where}"
+                         .replace("\n", " ")) from None
     try:
-        return _parse_scene(data, path.stem)
-    except (KeyError, TypeError, IndexError) as exc:
-        raise ValueError(f"scene file {path}: missing or malformed field ({exc!r})") from exc
+        return _parse_scene(data, path)
+    except ValueError as exc:
+        raise ValueError(f"scene file {path}: {exc}".replace("\n", " ")) from None
 
 
-def _parse_scene(data: dict, default_name: str) -> Scene:
-    if not isinstance(data, dict):
-        raise ValueError("scene file must be a YAML mapping")
-    width, height = float(data["width"]), float(data["height"])
-    if width <= 0 or height <= 0:
-        raise ValueError("width and height must be positive")
-    turn = data.get("turn")
+_TOP_REQUIRED = ("width", "height", "corridors")
+_TOP_OPTIONAL = ("name", "description", "turn", "wall_colours", "panel_length", "lights", "materials",
+                 "blinds", "props", "exterior", "sun", "include_sdl")
+_CORRIDOR_KEYS = ("window_side", "doors", "windows", "columns", "blinds")
+
+
+def _parse_scene(data, path: Path) -> Scene:
+    d = el.keys(data, "the scene", _TOP_REQUIRED, _TOP_OPTIONAL)
+    width = el.number(d["width"], "width", 0.0, open_lo=True)
+    height = el.number(d["height"], "height", 0.0, open_lo=True)
+    turn = d.get("turn")
     if turn not in (None, "left", "right"):
         raise ValueError(f"turn must be 'left', 'right' or null, not {turn!r}")
-    corridors, decor = [], []
-    for entry in data["corridors"]:
-        direction = np.asarray(entry["direction"], dtype=float)
-        if direction.shape != (2,) or sorted(np.abs(direction).tolist()) != [0.0, 1.0]:
-            raise ValueError(f"corridor direction must be axis-aligned unit, got {entry['direction']}")
-        corridors.append(Corridor(np.asarray(entry["start"], dtype=float), direction, float(entry["length"])))
-        side = entry.get("window_side", "right")
-        if side not in _SIDES:
-            raise ValueError(f"window_side must be 'left' or 'right', not {side!r}")
-        decor.append(
-            CorridorDecor(
-                window_side=side,
-                doors=tuple(float(v) for v in entry.get("doors", ())),
-                windows=tuple((float(a), float(b)) for a, b in entry.get("windows", ())),
-                columns=tuple(float(v) for v in entry.get("columns", ())),
-            )
-        )
-    if not corridors:
-        raise ValueError("a scene needs at least one corridor")
-    _check_chain(corridors, turn, width)
+    blinds = el.parse_blinds(d.get("blinds", {}), "blinds")
+    entries = d["corridors"]
+    if not isinstance(entries, list) or not entries:
+        raise ValueError("corridors must be a non-empty list")
+    parsed = [_parse_corridor(e, f"corridors[{i}]", blinds) for i, e in enumerate(entries)]
+    include = d.get("include_sdl")
     scene = Scene(
-        name=str(data.get("name", default_name)),
+        name=str(d.get("name", path.stem)),
         width=width,
         height=height,
-        corridors=tuple(corridors),
+        corridors=tuple(c for c, _ in parsed),
         turn=turn,
-        decor=tuple(decor),
-        lights=tuple(tuple(float(v) for v in p) for p in data.get("lights", ())),
-        materials={k: tuple(float(c) for c in v) for k, v in data.get("materials", {}).items()},
-        wall_colours=tuple(data.get("wall_colours", ("purple", "white", "green"))),
-        panel_length=float(data.get("panel_length", 4.0)),
+        decor=tuple(dec for _, dec in parsed),
+        lights=tuple(el.vector(p, f"lights[{k}]", 3) for k, p in enumerate(el.items(d, "lights"))),
+        materials={str(k): el.colour(v, f"materials.{k}") for k, v in el.mapping(d, "materials").items()},
+        wall_colours=tuple(str(v) for v in el.items(d, "wall_colours", ["purple", "white", "green"])),
+        panel_length=el.number(d.get("panel_length", 4.0), "panel_length", 0.0, open_lo=True),
+        props=tuple(el.parse_prop(p, f"props[{k}]") for k, p in enumerate(el.items(d, "props"))),
+        exterior=tuple(el.parse_exterior(p, f"exterior[{k}]") for k, p in enumerate(el.items(d, "exterior"))),
+        sun=None if d.get("sun") is None else el.parse_sun(d["sun"]),
+        include_sdl=None if include is None else (path.parent / str(include)).resolve(),
     )
-    _check_decor(scene)
+    validate.check_scene(scene)
     return scene
 
 
-def _check_chain(corridors: list[Corridor], turn: str | None, width: float) -> None:
-    """The world frame and the turn as INTERFACES.md and the brief fix them."""
-    first = corridors[0]
-    if not (np.allclose(first.start, 0.0) and np.allclose(first.direction, [1.0, 0.0])):
-        raise ValueError("the first corridor must start at (0, 0) and run along +x")
-    if (turn is None) != (len(corridors) == 1):
-        raise ValueError("turn must be null for exactly one corridor and set otherwise")
-    for prev, nxt in zip(corridors[:-1], corridors[1:]):
-        sign = 1.0 if turn == "left" else -1.0
-        want_dir = sign * prev.perp
-        want_start = prev.start + (prev.length - width / 2.0) * prev.direction
-        if not (np.allclose(nxt.direction, want_dir) and np.allclose(nxt.start, want_start)):
-            raise ValueError(
-                f"corridor after a {turn} turn must start at {want_start.tolist()} "
-                f"with direction {want_dir.tolist()}"
-            )
-
-
-def _check_decor(scene: Scene) -> None:
-    """Every door, window end and column must stand on a wall."""
-    for i, d in enumerate(scene.decor):
-        painted = "left" if d.window_side == "right" else "right"
-        items = [(painted, a) for a in d.doors] + [(d.window_side, a) for a in d.columns]
-        items += [(d.window_side, a) for span in d.windows for a in span]
-        for side, along in items:
-            if not scene.on_wall(scene.wall_point(i, side, along)):
-                raise ValueError(f"corridor {i}: decoration at {along} m on the {side} side is not on a wall")
+def _parse_corridor(entry, where: str, blinds: Blinds | None) -> tuple[Corridor, CorridorDecor]:
+    e = el.keys(entry, where, ("start", "direction", "length"), _CORRIDOR_KEYS)
+    direction = np.array(el.vector(e["direction"], f"{where}.direction", 2))
+    if sorted(np.abs(direction).tolist()) != [0.0, 1.0]:
+        raise ValueError(f"{where}.direction must be an axis-aligned unit vector, not {e['direction']!r}")
+    length = el.number(e["length"], f"{where}.length", 0.0, open_lo=True)
+    side = e.get("window_side", "right")
+    if side not in ("left", "right"):
+        raise ValueError(f"{where}.window_side must be 'left' or 'right', not {side!r}")
+    if "blinds" in e:
+        blinds = el.parse_blinds(e["blinds"], f"{where}.blinds")
+    spans, window_blinds = [], []
+    for k, w in enumerate(el.items(e, "windows")):
+        span, b = el.parse_window(w, f"{where}.windows[{k}]", blinds)
+        spans.append(span)
+        window_blinds.append(b)
+    decor = CorridorDecor(
+        window_side=side,
+        doors=tuple(el.number(v, f"{where}.doors[{k}]") for k, v in enumerate(el.items(e, "doors"))),
+        windows=tuple(spans),
+        columns=tuple(el.number(v, f"{where}.columns[{k}]") for k, v in enumerate(el.items(e, "columns"))),
+        blinds=tuple(window_blinds),
+    )
+    return Corridor(np.array(el.vector(e["start"], f"{where}.start", 2)), direction, length), decor

@@ -35,6 +35,7 @@ import numpy as np
 
 from fisheye_camera.camera import FisheyeModel
 from corridor_world.scene import Scene
+from .dressing import INCLUDE_DIR
 from .sdl import camera_sdl, lights_sdl, scene_sdl
 
 POVRAY_PACKAGE = "povray"
@@ -151,6 +152,9 @@ class Renderer:
         self.scene, self.model, self.quality, self.timeout_s = scene, model, quality, timeout_s
         self.executable = find_povray(povray)
         self._dir = Path(tempfile.mkdtemp(prefix="fisheye_render_"))
+        if scene.include_sdl is not None:
+            (self._dir / INCLUDE_DIR).mkdir()
+            shutil.copy(scene.include_sdl, self._dir / INCLUDE_DIR / scene.include_sdl.name)
         (self._dir / "scene.pov").write_text(self._frame_sdl())
         self._watch = _CloseWatch(self._dir)
         self._live: list[subprocess.Popen] = []

@@ -1,9 +1,9 @@
 """POV-Ray 3.7 SDL generated from a Scene (the seed's corridor look, §5.3).
 
-World ENU (x, y, z) maps to POV-Ray's left-handed y-up <x, z, y>. The
-geometry is written once per scene (``scene_sdl``); the camera and the
-lights near it are written per frame (``camera_sdl``), so POV-Ray can parse
-the geometry of the next frame before its pose is known.
+World ENU (x, y, z) maps to POV-Ray's left-handed y-up <x, z, y> (``pov``). The
+geometry is written once per scene (``scene_sdl``); the camera and the lights near
+it are written per frame (``camera_sdl``), so POV-Ray can parse the geometry of the
+next frame before its pose is known.
 """
 from __future__ import annotations
 
@@ -11,44 +11,18 @@ import math
 
 import numpy as np
 
+from corridor_world.elements import WALL_THICKNESS
+from corridor_world.scene import Scene
 from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.mount import R_world_cam, p_world_cam
-from corridor_world.scene import Scene
 
-WALL_THICKNESS = 0.2
-DOOR_WIDTH, DOOR_HEIGHT = 0.9, 2.1
-FRAME_WIDTH, FRAME_DEPTH = 0.08, 0.04
-SILL_HEIGHT, WINDOW_TOP = 0.85, 2.6
-SLAT_WIDTH, SLAT_PITCH = 0.089, 0.1
-COLUMN_WIDTH, COLUMN_DEPTH = 0.30, 0.12
+from . import dressing, openings
+from .pov import Frame, box, pov
+
 FLOOR_TILE = 0.5
 LIGHT_RADIUS = 14.0
 """Lights further than this from the camera are left out of a frame (they barely reach it)."""
-
-
-def pov(v) -> str:
-    """World ENU point or vector -> POV-Ray <x, z, y>."""
-    x, y, z = (float(c) for c in v)
-    return f"<{x:.6f}, {z:.6f}, {y:.6f}>"
-
-
-def _box(lo, hi, texture: str) -> str:
-    lo, hi = np.minimum(lo, hi), np.maximum(lo, hi)
-    return f"box {{ {pov(lo)}, {pov(hi)} texture {{ {texture} }} }}\n"
-
-
-class _Frame:
-    """Placement on one wall: along-wall unit u, inward normal n (into the corridor)."""
-
-    def __init__(self, origin: np.ndarray, u: np.ndarray, n: np.ndarray) -> None:
-        self.origin, self.u, self.n = origin, u, n
-
-    def point(self, along: float, depth: float, z: float) -> np.ndarray:
-        xy = self.origin + along * self.u + depth * self.n
-        return np.array([xy[0], xy[1], z])
-
-    def box(self, a0: float, a1: float, d0: float, d1: float, z0: float, z1: float, texture: str) -> str:
-        return _box(self.point(a0, d0, z0), self.point(a1, d1, z1), texture)
+__all__ = ["camera_sdl", "lights_sdl", "pov", "scene_sdl"]
 
 
 def _wall_owner(scene: Scene, seg: np.ndarray) -> tuple[int, str] | None:
@@ -82,14 +56,14 @@ def _walls(scene: Scene) -> str:
         if owner is None:
             p, q = seg
             u = (q - p) / np.linalg.norm(q - p)
-            fr = _Frame(p, u, n)
+            fr = Frame(p, u, n)
             length = float(np.linalg.norm(q - p))
             out.append(fr.box(-WALL_THICKNESS, length + WALL_THICKNESS, -WALL_THICKNESS, 0.0, -0.1, h + 0.1, "T_end_wall"))
             out.append(fr.box(0.0, length, 0.0, 0.015, 0.0, 0.10, "T_skirting"))
             continue
         i, side = owner
         c = scene.corridors[i]
-        fr = _Frame(c.start + scene.side_offset(i, side) * (scene.width / 2.0), c.direction, n)
+        fr = Frame(c.start + scene.side_offset(i, side) * (scene.width / 2.0), c.direction, n)
         a = sorted(float((pt - c.start) @ c.direction) for pt in seg)
         painted = side != scene.decor[i].window_side
         if painted:
@@ -102,87 +76,34 @@ def _walls(scene: Scene) -> str:
                 out.append(fr.box(e0, e1, -WALL_THICKNESS, 0.0, -0.1, h + 0.1, f"T_{colour}"))
             out.append(fr.box(a[0], a[1], 0.0, 0.02, 0.95, 1.0, "T_door_frame"))
         else:
-            out.append(fr.box(a[0] - WALL_THICKNESS, a[1] + WALL_THICKNESS, -WALL_THICKNESS, 0.0, -0.1, h + 0.1,
-                              "T_white"))
+            slab = fr.box(a[0] - WALL_THICKNESS, a[1] + WALL_THICKNESS, -WALL_THICKNESS, 0.0, -0.1, h + 0.1, "T_white")
+            holes = openings.window_holes(scene, i, fr, a[0], a[1]) if scene.outdoor else []
+            out.append(f"difference {{\n{slab}{''.join(holes)}}}\n" if holes else slab)
         out.append(fr.box(a[0], a[1], 0.0, 0.015, 0.0, 0.10, "T_skirting"))
     return "".join(out)
 
 
-def _side_frame(scene: Scene, i: int, side: str) -> _Frame:
-    c = scene.corridors[i]
-    off = scene.side_offset(i, side)
-    return _Frame(c.start + off * (scene.width / 2.0), c.direction, -off)
-
-
-def _doors(scene: Scene) -> str:
-    out = []
-    for i, d in enumerate(scene.decor):
-        side = "left" if d.window_side == "right" else "right"
-        fr = _side_frame(scene, i, side)
-        for a in d.doors:
-            a0, a1 = a - DOOR_WIDTH / 2.0, a + DOOR_WIDTH / 2.0
-            out.append(fr.box(a0, a1, -0.01, 0.025, 0.0, DOOR_HEIGHT, "T_door"))
-            out.append(fr.box(a0 - FRAME_WIDTH, a0, -0.01, FRAME_DEPTH, 0.0, DOOR_HEIGHT + FRAME_WIDTH, "T_door_frame"))
-            out.append(fr.box(a1, a1 + FRAME_WIDTH, -0.01, FRAME_DEPTH, 0.0, DOOR_HEIGHT + FRAME_WIDTH, "T_door_frame"))
-            out.append(fr.box(a0, a1, -0.01, FRAME_DEPTH, DOOR_HEIGHT, DOOR_HEIGHT + FRAME_WIDTH, "T_door_frame"))
-            out.append(fr.box(a0 + 0.06, a1 - 0.06, 0.025, 0.035, DOOR_HEIGHT - 0.7, DOOR_HEIGHT - 0.08, "T_door_frame"))
-            knob = fr.point(a1 - 0.09, 0.075, 1.0)
-            out.append(f"sphere {{ {pov(knob)}, 0.035 texture {{ T_knob }} }}\n")
-            out.append(_box(fr.point(a1 - 0.09, 0.025, 0.99), fr.point(a1 - 0.08, 0.05, 1.01), "T_knob"))
-    return "".join(out)
-
-
-def _windows(scene: Scene) -> str:
-    """Large windows: bright pane, mullions, a head rail (grille) holding vertical slats."""
-    out = []
-    for i, d in enumerate(scene.decor):
-        fr = _side_frame(scene, i, d.window_side)
-        for a0, a1 in d.windows:
-            out.append(fr.box(a0, a1, -0.005, 0.0, SILL_HEIGHT, WINDOW_TOP, "T_window"))
-            out.append(fr.box(a0 - 0.05, a1 + 0.05, 0.0, 0.10, SILL_HEIGHT - 0.04, SILL_HEIGHT, "T_grille"))
-            n_mullions = max(1, round((a1 - a0) / 1.0))
-            for k in range(n_mullions + 1):
-                m = a0 + k * (a1 - a0) / n_mullions
-                out.append(fr.box(m - 0.03, m + 0.03, 0.0, 0.04, SILL_HEIGHT, WINDOW_TOP, "T_grille"))
-            out.append(fr.box(a0, a1, 0.0, 0.04, 2.15, 2.2, "T_grille"))
-            rail_d0, rail_d1 = 0.10, 0.18
-            out.append(fr.box(a0 - 0.05, a1 + 0.05, rail_d0, rail_d1, WINDOW_TOP, WINDOW_TOP + 0.06, "T_grille"))
-            n_slats = int((a1 - a0) // SLAT_PITCH)
-            start = a0 + ((a1 - a0) - n_slats * SLAT_PITCH) / 2.0
-            slats = []
-            for k in range(n_slats):
-                s = start + k * SLAT_PITCH + (SLAT_PITCH - SLAT_WIDTH) / 2.0
-                slats.append(fr.box(s, s + SLAT_WIDTH, 0.135, 0.14, SILL_HEIGHT + 0.05, WINDOW_TOP, "T_blind"))
-                slats.append(fr.box(s + 0.03, s + SLAT_WIDTH - 0.03, 0.13, 0.145, SILL_HEIGHT + 0.02,
-                                    SILL_HEIGHT + 0.05, "T_grille"))
-            out.append("union {\n" + "".join(slats) + "}\n")
-    return "".join(out)
-
-
-def _columns(scene: Scene) -> str:
-    out = []
-    for i, d in enumerate(scene.decor):
-        fr = _side_frame(scene, i, d.window_side)
-        for a in d.columns:
-            w = COLUMN_WIDTH / 2.0
-            out.append(fr.box(a - w, a + w, -0.01, COLUMN_DEPTH, 0.0, scene.height + 0.05, "T_column"))
-    return "".join(out)
-
-
 def _floor_and_ceiling(scene: Scene) -> str:
-    seg = scene.wall_segments().reshape(-1, 2)
-    lo, hi = seg.min(axis=0) - 1.0, seg.max(axis=0) + 1.0
+    """Floor and ceiling slabs: one over the bounding box of the walls; an outdoor scene
+    gets one per corridor instead, so that the open air outside is not roofed."""
     h = scene.height
-    floor = _box([lo[0], lo[1], -0.2], [hi[0], hi[1], 0.0], "T_floor")
-    ceiling = _box([lo[0], lo[1], h], [hi[0], hi[1], h + 0.2], "T_ceiling")
-    return floor + ceiling
+    if scene.outdoor:
+        rects = [(r.min(axis=0) - WALL_THICKNESS, r.max(axis=0) + WALL_THICKNESS) for r in scene.corridor_rectangles()]
+    else:
+        seg = scene.wall_segments().reshape(-1, 2)
+        rects = [(seg.min(axis=0) - 1.0, seg.max(axis=0) + 1.0)]
+    out = []
+    for lo, hi in rects:
+        out.append(box([lo[0], lo[1], -0.2], [hi[0], hi[1], 0.0], "T_floor"))
+        out.append(box([lo[0], lo[1], h], [hi[0], hi[1], h + 0.2], "T_ceiling"))
+    return "".join(out)
 
 
 def _light_fixtures(scene: Scene) -> str:
     out = []
     h = scene.height
     for x, y, _ in scene.lights:
-        out.append(_box([x - 0.6, y - 0.15, h - 0.04], [x + 0.6, y + 0.15, h + 0.01], "T_fixture"))
+        out.append(box([x - 0.6, y - 0.15, h - 0.04], [x + 0.6, y + 0.15, h + 0.01], "T_fixture"))
     return "".join(out)
 
 
@@ -223,10 +144,13 @@ def scene_sdl(scene: Scene) -> str:
         _textures(scene),
         _floor_and_ceiling(scene),
         _walls(scene),
-        _doors(scene),
-        _windows(scene),
-        _columns(scene),
+        openings.doors(scene),
+        openings.windows(scene),
+        openings.columns(scene),
         _light_fixtures(scene),
+        dressing.props(scene),
+        dressing.outside(scene),
+        dressing.include(scene),
         f"#declare N_lights = {len(scene.lights)};\n",
     ]
     if scene.lights:
