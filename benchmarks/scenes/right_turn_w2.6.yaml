@@ -1,0 +1,67 @@
+# Corridor-pose flight scene (2.6 m wide, 35 m + right turn + 30 m); format: src/corridor_world/README.md.
+name: right_turn_w2.6
+description: "The seed's look (\xA75.3) at another width and turn: 2.6 m wide, 35 m + right turn + 30 m."
+width: 2.6
+height: 3.0
+turn: right
+wall_colours: [purple, white, green]
+panel_length: 4.0
+corridors:
+- start: [0.0, 0.0]
+  direction: [1, 0]
+  length: 35.0
+  window_side: right
+  doors: [3.0, 11.0, 19.0, 27.0]
+  windows:
+  - [1.0, 4.0]
+  - [5.0, 8.0]
+  - [9.0, 12.0]
+  - [13.0, 16.0]
+  - [17.0, 20.0]
+  - [21.0, 24.0]
+  - [25.0, 28.0]
+  columns: [4.5, 8.5, 12.5, 16.5, 20.5, 24.5, 28.5]
+- start: [33.7, 0.0]
+  direction: [0, -1]
+  length: 30.0
+  window_side: right
+  doors: [3.8, 11.8, 19.8, 27.8]
+  windows:
+  - [1.8, 4.8]
+  - [5.8, 8.8]
+  - [9.8, 12.8]
+  - [13.8, 16.8]
+  - [17.8, 20.8]
+  - [21.8, 24.8]
+  - [25.8, 28.8]
+  columns: [5.3, 9.3, 13.3, 17.3, 21.3, 25.3, 29.3]
+lights:
+- [2.5, 0.0, 2.85]
+- [7.5, 0.0, 2.85]
+- [12.5, 0.0, 2.85]
+- [17.5, 0.0, 2.85]
+- [22.5, 0.0, 2.85]
+- [27.5, 0.0, 2.85]
+- [32.5, 0.0, 2.85]
+- [33.7, -2.5, 2.85]
+- [33.7, -7.5, 2.85]
+- [33.7, -12.5, 2.85]
+- [33.7, -17.5, 2.85]
+- [33.7, -22.5, 2.85]
+- [33.7, -27.5, 2.85]
+- [33.7, 0.0, 2.85]
+materials:
+  floor: [0.55, 0.2, 0.16]
+  ceiling: [0.93, 0.93, 0.92]
+  purple: [0.42, 0.22, 0.58]
+  white: [0.92, 0.92, 0.9]
+  green: [0.3, 0.62, 0.34]
+  end_wall: [0.85, 0.82, 0.74]
+  door: [0.5, 0.32, 0.18]
+  door_frame: [0.28, 0.18, 0.1]
+  knob: [0.85, 0.72, 0.3]
+  column: [0.8, 0.78, 0.74]
+  window: [0.75, 0.88, 1.0]
+  blind: [0.88, 0.87, 0.8]
+  grille: [0.35, 0.35, 0.38]
+  skirting: [0.2, 0.15, 0.12]
