@@ -17,8 +17,12 @@
   <exec_depend>corridor_world</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
+  <test_depend>geometry_msgs</test_depend>
+  <test_depend>quad_dynamics</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

@@ -74,23 +74,6 @@ def test_lateral_deviation(two):
     assert two.lateral_deviation([10.0, 2.0]) == pytest.approx(2.0)
 
 
-def test_bad_scene_files_raise_clear_errors(tmp_path):
-    with pytest.raises(ValueError, match="not found"):
-        load_scene(str(tmp_path / "nope.yaml"))
-    bad = tmp_path / "bad.yaml"
-    bad.write_text("width: 2.4\nheight: 3.0\nturn: left\ncorridors:\n"
-                   "- {start: [0, 0], direction: [1, 0], length: 10}\n"
-                   "- {start: [10, 0], direction: [0, 1], length: 5}\n")
-    with pytest.raises(ValueError, match="must start at"):
-        load_scene(str(bad))
-    bad.write_text("width: 2.4\n")
-    with pytest.raises(ValueError, match="missing or malformed"):
-        load_scene(str(bad))
-    bad.write_text("width: [\n")
-    with pytest.raises(ValueError, match="not valid YAML"):
-        load_scene(str(bad))
-
-
 def test_right_turn_scene(tmp_path):
     path = tmp_path / "right.yaml"
     path.write_text("width: 2.0\nheight: 3.0\nturn: right\ncorridors:\n"

@@ -5,15 +5,26 @@ import numpy as np
 import pytest
 
 from fisheye_camera.camera import FisheyeModel
-from fisheye_camera.mount import R_BASE_CAM, T_BASE_CAM
+from fisheye_camera.mount import R_BASE_CAM, T_BASE_CAM, R_world_cam, p_world_cam
 
 
-def test_mount_axes():
-    np.testing.assert_allclose(R_BASE_CAM[:, 0], [0, -1, 0])
-    np.testing.assert_allclose(R_BASE_CAM[:, 1], [-1, 0, 0])
-    np.testing.assert_allclose(R_BASE_CAM[:, 2], [0, 0, -1])
+def _pixel(m: FisheyeModel, point_base) -> np.ndarray:
+    """Pixel of a point given in base_link (level vehicle at the origin)."""
+    R = R_world_cam(np.eye(3))
+    return m.project((R.T @ (np.asarray(point_base, float) - p_world_cam(np.eye(3), np.zeros(3))))[None])[0]
+
+
+def test_the_mount_looks_down_with_forward_at_the_top_of_the_image():
+    m = FisheyeModel.default()
+    np.testing.assert_allclose(R_world_cam(np.eye(3))[:, 2], [0.0, 0.0, -1.0])  # optical axis straight down
+    np.testing.assert_allclose(_pixel(m, [0.0, 0.0, -1.5]), [m.cx, m.cy], atol=1e-9)  # the floor below: centre
+    ahead = _pixel(m, [2.0, 0.0, -1.5])  # ahead of and below the vehicle: top half, on the vertical midline
+    assert ahead[1] < m.cy - 50 and ahead[0] == pytest.approx(m.cx)
+    right = _pixel(m, [0.0, -2.0, -1.5])  # to the vehicle's right (-y_base): right half of the image
+    assert right[0] > m.cx + 50 and right[1] == pytest.approx(m.cy)
+    level = _pixel(m, [5.0, 0.0, T_BASE_CAM[2]])  # level with the lens, ahead: on the 90 deg circle
+    assert m.cy - level[1] == pytest.approx(m.f * math.pi / 2)
     assert np.linalg.det(R_BASE_CAM) == pytest.approx(1.0)
-    np.testing.assert_allclose(T_BASE_CAM, [0, 0, -0.10])
 
 
 def test_default_model():

@@ -7,17 +7,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from fisheye_camera.contract import period_ns
+
 from .renderer import RenderError, Renderer, render_with_retry
-
-
-def period_ns(period_s: float) -> int:
-    """Vision period in integer nanoseconds."""
-    return round(period_s * 1e9)
-
-
-def is_vision_instant(stamp_ns: int, period: int) -> bool:
-    """t_k = k * period exactly (integer ns)."""
-    return stamp_ns % period == 0
 
 
 @dataclass
@@ -35,19 +27,19 @@ class FrameRenderer:
     """Renders each vision instant once, retrying a failed render once; counts frames
     rendered, frames that failed after the retry (render_failures) and retries."""
 
-    def __init__(self, renderer: Renderer, period_s: float) -> None:
+    def __init__(self, renderer: Renderer, vision_period_s: float) -> None:
         self.renderer = renderer
-        self.period = period_ns(period_s)
+        self.period = period_ns(vision_period_s)
         if self.period <= 0:
-            raise ValueError(f"period must be positive, got {period_s} s")
+            raise ValueError(f"vision_period_s must be positive, got {vision_period_s} s")
         self.frames_rendered = 0
         self.render_failures = 0
         self.render_retries = 0
         self._last_stamp: int | None = None
 
     def wants(self, stamp_ns: int) -> bool:
-        """A vision instant not rendered yet."""
-        return is_vision_instant(stamp_ns, self.period) and stamp_ns != self._last_stamp
+        """A vision instant t_k = k * period (exact integer ns) not rendered yet."""
+        return stamp_ns % self.period == 0 and stamp_ns != self._last_stamp
 
     def render(self, stamp_ns: int, position_xyz, quaternion_xyzw) -> FrameResult:
         """Render base_link at the pose (world) of ``stamp_ns``."""

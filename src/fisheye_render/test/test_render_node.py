@@ -13,7 +13,8 @@ from rclpy.parameter import Parameter
 from sensor_msgs.msg import CameraInfo, Image
 
 from fisheye_camera.camera import FisheyeModel
-from fisheye_render.node import QOS, RenderNode, main
+from fisheye_camera.ros import QOS
+from fisheye_render.node import RenderNode, main
 from fisheye_render.renderer import PovrayMissing
 from fake_povray import fake_povray
 
@@ -100,6 +101,16 @@ def test_renders_vision_instants_with_the_odom_stamp(harness_factory):
     assert status.name == "render_node: frame" and status.level == DiagnosticStatus.OK
     assert values["frames_rendered"] == "1" and values["render_failures"] == "0"
     assert float(values["trace_s"]) > 0.0 and float(values["render_wall_s"]) >= float(values["trace_s"])
+
+
+def test_vision_period_s_selects_the_instants(harness_factory):
+    h = harness_factory(vision_period_s=0.25, width=64, height=48)
+    for stamp in (300_000_000, 500_000_000, 510_000_000, 750_000_000):
+        h.publish_odom(stamp)
+    assert h.spin_until(lambda: len(h.got["diag"]) >= 2, 30.0)
+    h.spin_until(lambda: False, 0.3)
+    assert [_ns(m.header.stamp) for m in h.got["image"]] == [500_000_000, 750_000_000]
+    assert (h.got["image"][0].width, h.got["image"][0].height) == (64, 48)
 
 
 def test_corrupt_render_is_reported_and_never_published(harness_factory, tmp_path, monkeypatch):

@@ -7,13 +7,11 @@ import rclpy
 from geometry_msgs.msg import PoseStamped
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Range
 
 from corridor_world.scene import load_scene
-
-dynamics = pytest.importorskip("quad_dynamics.node")
-QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
+from fisheye_camera.ros import QOS
+from quad_dynamics import node as dynamics
 
 
 @pytest.mark.parametrize("start, expected", [([5.0, 0.0, 1.5, 0.0], 3.0), ([6.8, 1.0, 1.5, 1.5707963267948966], 5.0)])
