@@ -17,7 +17,8 @@ setup(
     zip_safe=True,
     maintainer="Corridor fisheye team",
     maintainer_email="dev@corridor-fisheye.invalid",
-    description="The corridor world: the scene files and their geometry (walls, free space, clearances), read by the simulator, the renderer and the planner.",
+    description="The corridor world: the scene files and their geometry (walls, free space, clearances), "
+    "read by the simulator, the renderer and the planner.",
     license="Apache-2.0",
     entry_points={
         "console_scripts": [

@@ -124,6 +124,23 @@ def colour(value, where: str) -> tuple[float, float, float]:
     return vector(value, where, 3, 0.0, 1.0)
 
 
+def _size(d: dict, where: str) -> tuple[float, float, float]:
+    """A box's [length, width, height], all positive."""
+    size = vector(d["size"], f"{where}.size", 3, 0.0)
+    if min(size) <= 0.0:
+        raise ValueError(f"{where}.size must be positive, not {d['size']!r}")
+    return size
+
+
+def _placement(d: dict, where: str, default_colour) -> dict:
+    """The centre, yaw_deg and colour of a prop or an exterior object."""
+    return {
+        "centre": vector(d["centre"], f"{where}.centre", 2),
+        "yaw_deg": number(d.get("yaw_deg", 0.0), f"{where}.yaw_deg", -360.0, 360.0),
+        "colour": colour(d.get("colour", default_colour), f"{where}.colour"),
+    }
+
+
 def parse_blinds(data, where: str) -> Blinds | None:
     """``null`` (no blinds) or {angle_deg, pitch_m, slat_width_m, tilt_deg}, defaults as Blinds."""
     if data is None:
@@ -145,10 +162,7 @@ def parse_prop(data, where: str) -> Prop:
     common = ("yaw_deg", "z", "colour")
     if shape == "box":
         d = keys(data, where, ("shape", "centre", "size"), common)
-        size = vector(d["size"], f"{where}.size", 3, 0.0)
-        if min(size) <= 0.0:
-            raise ValueError(f"{where}.size must be positive, not {d['size']!r}")
-        axis = "vertical"
+        size, axis = _size(d, where), "vertical"
     elif shape == "cylinder":
         d = keys(data, where, ("shape", "centre", "radius", "length"), common + ("axis",))
         r = number(d["radius"], f"{where}.radius", 0.0, open_lo=True)
@@ -159,15 +173,8 @@ def parse_prop(data, where: str) -> Prop:
         size = (2 * r, 2 * r, length) if axis == "vertical" else (length, 2 * r, 2 * r)
     else:
         raise ValueError(f"{where}.shape must be 'box' or 'cylinder', not {shape!r}")
-    return Prop(
-        shape=shape,
-        centre=vector(d["centre"], f"{where}.centre", 2),
-        size=size,
-        yaw_deg=number(d.get("yaw_deg", 0.0), f"{where}.yaw_deg", -360.0, 360.0),
-        z=number(d.get("z", 0.0), f"{where}.z", 0.0),
-        colour=colour(d.get("colour", GREY), f"{where}.colour"),
-        axis=axis,
-    )
+    z = number(d.get("z", 0.0), f"{where}.z", 0.0)
+    return Prop(shape=shape, size=size, z=z, axis=axis, **_placement(d, where, GREY))
 
 
 def parse_exterior(data, where: str) -> ExteriorObject:
@@ -176,10 +183,7 @@ def parse_exterior(data, where: str) -> ExteriorObject:
     kind = data.get("kind") if isinstance(data, dict) else None
     if kind == "building":
         d = keys(data, where, ("kind", "centre", "size"), ("yaw_deg", "colour"))
-        size = vector(d["size"], f"{where}.size", 3, 0.0)
-        if min(size) <= 0.0:
-            raise ValueError(f"{where}.size must be positive, not {d['size']!r}")
-        default = BUILDING_GREY
+        size, default = _size(d, where), BUILDING_GREY
     elif kind == "tree":
         d = keys(data, where, ("kind", "centre", "height", "crown_radius"), ("colour",))
         h = number(d["height"], f"{where}.height", 0.0, open_lo=True)
@@ -187,13 +191,7 @@ def parse_exterior(data, where: str) -> ExteriorObject:
         size, default = (2 * r, 2 * r, h), TREE_GREEN
     else:
         raise ValueError(f"{where}.kind must be 'building' or 'tree', not {kind!r}")
-    return ExteriorObject(
-        kind=kind,
-        centre=vector(d["centre"], f"{where}.centre", 2),
-        size=size,
-        yaw_deg=number(d.get("yaw_deg", 0.0), f"{where}.yaw_deg", -360.0, 360.0),
-        colour=colour(d.get("colour", default), f"{where}.colour"),
-    )
+    return ExteriorObject(kind=kind, size=size, **_placement(d, where, default))
 
 
 def parse_sun(data, where: str = "sun") -> Sun:

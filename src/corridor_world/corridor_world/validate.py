@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .elements import COLUMN_WIDTH, DOOR_HEIGHT, DOOR_WIDTH, WINDOW_TOP, WALL_THICKNESS
+from .elements import COLUMN_WIDTH, DOOR_HEIGHT, DOOR_WIDTH, WALL_THICKNESS, WINDOW_TOP
 from .geometry import convex_overlap, grown
 
 if TYPE_CHECKING:

@@ -205,4 +205,5 @@ def test_include_sdl_is_resolved_beside_the_scene_and_must_exist(tmp_path):
     _refused(tmp_path, _with(include_sdl="my_building.inc"),
              f"include_sdl file not found: {tmp_path / 'my_building.inc'}")
     (tmp_path / "my_building.inc").write_text("sphere { <5, 1, 0>, 0.2 texture { T_white } }\n")
-    assert load_scene(_write(tmp_path, _with(include_sdl="my_building.inc"))).include_sdl == tmp_path / "my_building.inc"
+    scene = load_scene(_write(tmp_path, _with(include_sdl="my_building.inc")))
+    assert scene.include_sdl == tmp_path / "my_building.inc"

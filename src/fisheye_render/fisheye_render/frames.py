@@ -9,7 +9,7 @@ from scipy.spatial.transform import Rotation
 
 from fisheye_camera.contract import period_ns
 
-from .renderer import RenderError, Renderer, render_with_retry
+from .renderer import Renderer, RenderError, render_with_retry
 
 
 @dataclass

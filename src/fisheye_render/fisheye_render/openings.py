@@ -8,8 +8,16 @@ import math
 
 import numpy as np
 
-from corridor_world.elements import (COLUMN_DEPTH, COLUMN_WIDTH, DOOR_HEIGHT, DOOR_WIDTH, SILL_HEIGHT,
-                                     WALL_THICKNESS, WINDOW_TOP, Blinds)
+from corridor_world.elements import (
+    COLUMN_DEPTH,
+    COLUMN_WIDTH,
+    DOOR_HEIGHT,
+    DOOR_WIDTH,
+    SILL_HEIGHT,
+    WALL_THICKNESS,
+    WINDOW_TOP,
+    Blinds,
+)
 from corridor_world.scene import Scene
 
 from .pov import Frame, box, placement, pov
@@ -39,7 +47,8 @@ def doors(scene: Scene) -> str:
             out.append(fr.box(a0 - FRAME_WIDTH, a0, -0.01, FRAME_DEPTH, 0.0, DOOR_HEIGHT + FRAME_WIDTH, "T_door_frame"))
             out.append(fr.box(a1, a1 + FRAME_WIDTH, -0.01, FRAME_DEPTH, 0.0, DOOR_HEIGHT + FRAME_WIDTH, "T_door_frame"))
             out.append(fr.box(a0, a1, -0.01, FRAME_DEPTH, DOOR_HEIGHT, DOOR_HEIGHT + FRAME_WIDTH, "T_door_frame"))
-            out.append(fr.box(a0 + 0.06, a1 - 0.06, 0.025, 0.035, DOOR_HEIGHT - 0.7, DOOR_HEIGHT - 0.08, "T_door_frame"))
+            out.append(fr.box(a0 + 0.06, a1 - 0.06, 0.025, 0.035, DOOR_HEIGHT - 0.7, DOOR_HEIGHT - 0.08,
+                              "T_door_frame"))
             knob = fr.point(a1 - 0.09, 0.075, 1.0)
             out.append(f"sphere {{ {pov(knob)}, 0.035 texture {{ T_knob }} }}\n")
             out.append(box(fr.point(a1 - 0.09, 0.025, 0.99), fr.point(a1 - 0.08, 0.05, 1.01), "T_knob"))

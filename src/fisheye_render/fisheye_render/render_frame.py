@@ -13,9 +13,10 @@ import cv2
 import yaml
 from scipy.spatial.transform import Rotation
 
-from fisheye_camera.camera import FisheyeModel
-from .renderer import PovrayMissing, RenderError, Renderer, RenderQuality, render_with_retry
 from corridor_world.scene import load_scene
+from fisheye_camera.camera import FisheyeModel
+
+from .renderer import PovrayMissing, Renderer, RenderError, RenderQuality, render_with_retry
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:

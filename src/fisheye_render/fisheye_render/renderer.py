@@ -33,8 +33,9 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from fisheye_camera.camera import FisheyeModel
 from corridor_world.scene import Scene
+from fisheye_camera.camera import FisheyeModel
+
 from .dressing import INCLUDE_DIR
 from .sdl import camera_sdl, lights_sdl, scene_sdl
 

@@ -58,7 +58,8 @@ def _walls(scene: Scene) -> str:
             u = (q - p) / np.linalg.norm(q - p)
             fr = Frame(p, u, n)
             length = float(np.linalg.norm(q - p))
-            out.append(fr.box(-WALL_THICKNESS, length + WALL_THICKNESS, -WALL_THICKNESS, 0.0, -0.1, h + 0.1, "T_end_wall"))
+            out.append(fr.box(-WALL_THICKNESS, length + WALL_THICKNESS, -WALL_THICKNESS, 0.0, -0.1, h + 0.1,
+                              "T_end_wall"))
             out.append(fr.box(0.0, length, 0.0, 0.015, 0.0, 0.10, "T_skirting"))
             continue
         i, side = owner
@@ -125,7 +126,8 @@ def _textures(scene: Scene) -> str:
         f"#declare T_door = texture {{ pigment {{ {rgb('door')} }} finish {{ F_glossy }} }}\n",
         f"#declare T_knob = texture {{ pigment {{ {rgb('knob')} }} finish {{ ambient 0.2 diffuse 0.5 "
         "specular 0.8 roughness 0.01 metallic } }\n",
-        f"#declare T_window = texture {{ pigment {{ {rgb('window')} }} finish {{ ambient 0 diffuse 0 emission 1 }} }}\n",
+        f"#declare T_window = texture {{ pigment {{ {rgb('window')} }} "
+        "finish { ambient 0 diffuse 0 emission 1 } }\n",
         "#declare T_fixture = texture { pigment { rgb 1 } finish { ambient 0 diffuse 0 emission 1 } }\n",
         "#declare T_floor = texture { pigment { checker "
         f"{rgb('floor')}, {rgb('floor')} * 0.8 translate <0.01, 0.01, 0.01> scale {FLOOR_TILE} }} "

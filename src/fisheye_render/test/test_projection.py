@@ -12,7 +12,6 @@ from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.mount import R_world_cam, p_world_cam
 from fisheye_render.sdl import camera_sdl, pov
 
-
 MARKER_DISTANCE = 2.0
 MARKER_ANGLE = math.radians(0.9)
 

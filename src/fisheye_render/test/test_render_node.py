@@ -7,6 +7,7 @@ import pytest
 import rclpy
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from fake_povray import fake_povray
 from nav_msgs.msg import Odometry
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
@@ -16,8 +17,6 @@ from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.ros import QOS
 from fisheye_render.node import RenderNode, main
 from fisheye_render.renderer import PovrayMissing
-from fake_povray import fake_povray
-
 
 
 class Harness:

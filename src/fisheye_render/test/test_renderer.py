@@ -5,13 +5,12 @@ import time
 
 import numpy as np
 import pytest
-
-from fisheye_camera.camera import FisheyeModel
-from fisheye_render.frames import FrameRenderer
-from fisheye_render.renderer import PovrayMissing, RenderError, Renderer, render_with_retry
-from corridor_world.scene import load_scene
 from fake_povray import fake_povray
 
+from corridor_world.scene import load_scene
+from fisheye_camera.camera import FisheyeModel
+from fisheye_render.frames import FrameRenderer
+from fisheye_render.renderer import PovrayMissing, Renderer, RenderError, render_with_retry
 
 
 def _mean_rgb(image: np.ndarray, model: FisheyeModel, ray: np.ndarray, half: int = 3) -> np.ndarray:
@@ -64,7 +63,8 @@ def test_timeout_is_retried_once_then_reported(tmp_path, monkeypatch):
     assert 0.9 < result.render_wall_s < 3.0
 
 
-@pytest.mark.parametrize("mode, reason", [("corrupt", "unreadable output image"), ("wrong_size", "12x10, expected 64x48")])
+@pytest.mark.parametrize("mode, reason",
+                         [("corrupt", "unreadable output image"), ("wrong_size", "12x10, expected 64x48")])
 def test_bad_output_is_never_returned(tmp_path, monkeypatch, mode, reason):
     exe = fake_povray(tmp_path, mode, monkeypatch)
     with Renderer(load_scene("test_turn"), FisheyeModel.default(64, 48), timeout_s=5.0, povray=exe) as r:
