@@ -1,4 +1,4 @@
-# Variant scene for benchmarks/eval_vp.py (vp_attitude generalisation); format: src/fisheye_render/README.md.
+# Variant scene for benchmarks/eval_vp.py (vp_attitude generalisation); format: src/corridor_world/README.md.
 name: variant_green_floor
 description: Medium width, right turn, green floor, strong wall colours.
 width: 2.0

@@ -1,4 +1,4 @@
-# Variant scene for benchmarks/eval_vp.py (vp_attitude generalisation); format: src/fisheye_render/README.md.
+# Variant scene for benchmarks/eval_vp.py (vp_attitude generalisation); format: src/corridor_world/README.md.
 name: variant_narrow_dark
 description: Narrow, low, right turn, dark blue-grey floor, sparse lights.
 width: 1.8

@@ -1,4 +1,4 @@
-# Variant scene for benchmarks/eval_vp.py (vp_attitude generalisation); format: src/fisheye_render/README.md.
+# Variant scene for benchmarks/eval_vp.py (vp_attitude generalisation); format: src/corridor_world/README.md.
 name: variant_very_dark
 description: Dark materials, lights every 15 m.
 width: 2.4

@@ -1,4 +1,4 @@
-# Variant scene for benchmarks/eval_vp.py (vp_attitude generalisation); format: src/fisheye_render/README.md.
+# Variant scene for benchmarks/eval_vp.py (vp_attitude generalisation); format: src/corridor_world/README.md.
 name: variant_warm_wide
 description: Wide, right turn, wood-brown floor, cream walls.
 width: 2.8

@@ -1,4 +1,4 @@
-# Variant scene for benchmarks/eval_vp.py (vp_attitude generalisation); format: src/fisheye_render/README.md.
+# Variant scene for benchmarks/eval_vp.py (vp_attitude generalisation); format: src/corridor_world/README.md.
 name: variant_wide_bright
 description: Wide, high, left turn, light floor, white walls, dense lights.
 width: 3.2

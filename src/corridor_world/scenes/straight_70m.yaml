@@ -1,4 +1,4 @@
-# Scene straight_70m: see src/fisheye_render/README.md for the format.
+# Scene straight_70m: see src/corridor_world/README.md for the format.
 name: straight_70m
 description: The seed's 70 m straight flight, for drift.
 width: 2.4

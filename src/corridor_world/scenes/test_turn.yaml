@@ -1,4 +1,4 @@
-# Scene test_turn: see src/fisheye_render/README.md for the format.
+# Scene test_turn: see src/corridor_world/README.md for the format.
 name: test_turn
 description: Short 8 m + 6 m left turn for integration tests.
 width: 2.4

@@ -1,4 +1,4 @@
-# Scene two_corridors: see src/fisheye_render/README.md for the format.
+# Scene two_corridors: see src/corridor_world/README.md for the format.
 name: two_corridors
 description: "The seed's scenario (\xA75.3): 40 m corridor, left turn, 30 m corridor."
 width: 2.4
