@@ -48,7 +48,8 @@ class CorridorDecor:
 
     Painted walls (``wall_colours`` cycled every ``panel_length``) and doors
     are on the side opposite ``window_side``; windows (``blinds[k]`` across
-    window k, None for none) and columns on ``window_side``.
+    window k, None for none; by default the seed's vertical slats on every
+    window) and columns on ``window_side``.
     """
 
     window_side: str
@@ -56,6 +57,12 @@ class CorridorDecor:
     windows: tuple[tuple[float, float], ...] = ()
     columns: tuple[float, ...] = ()
     blinds: tuple[Blinds | None, ...] = ()
+
+    def __post_init__(self) -> None:
+        if not self.blinds:
+            object.__setattr__(self, "blinds", (Blinds(),) * len(self.windows))
+        if len(self.blinds) != len(self.windows):
+            raise ValueError(f"{len(self.blinds)} blinds for {len(self.windows)} windows")
 
 
 @dataclass(frozen=True)
@@ -225,6 +232,7 @@ _CORRIDOR_KEYS = ("window_side", "doors", "windows", "columns", "blinds")
 
 
 def _parse_scene(data, path: Path) -> Scene:
+    """The Scene of a YAML mapping, every field checked, then its placement (``validate``)."""
     d = el.keys(data, "the scene", _TOP_REQUIRED, _TOP_OPTIONAL)
     width = el.number(d["width"], "width", 0.0, open_lo=True)
     height = el.number(d["height"], "height", 0.0, open_lo=True)
@@ -258,6 +266,7 @@ def _parse_scene(data, path: Path) -> Scene:
 
 
 def _parse_corridor(entry, where: str, blinds: Blinds | None) -> tuple[Corridor, CorridorDecor]:
+    """One ``corridors`` entry; ``blinds`` are the scene's, for windows that name none."""
     e = el.keys(entry, where, ("start", "direction", "length"), _CORRIDOR_KEYS)
     direction = np.array(el.vector(e["direction"], f"{where}.direction", 2))
     if sorted(np.abs(direction).tolist()) != [0.0, 1.0]:

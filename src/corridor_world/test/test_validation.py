@@ -207,3 +207,11 @@ def test_include_sdl_is_resolved_beside_the_scene_and_must_exist(tmp_path):
     (tmp_path / "my_building.inc").write_text("sphere { <5, 1, 0>, 0.2 texture { T_white } }\n")
     scene = load_scene(_write(tmp_path, _with(include_sdl="my_building.inc")))
     assert scene.include_sdl == tmp_path / "my_building.inc"
+
+
+def test_corridor_decor_gives_every_window_the_seeds_blinds_by_default():
+    from corridor_world.elements import Blinds
+    from corridor_world.scene import CorridorDecor
+    assert CorridorDecor("right", windows=((1.0, 2.0), (3.0, 4.0))).blinds == (Blinds(), Blinds())
+    with pytest.raises(ValueError, match="1 blinds for 2 windows"):
+        CorridorDecor("right", windows=((1.0, 2.0), (3.0, 4.0)), blinds=(None,))
