@@ -79,9 +79,14 @@ exterior:
   yaw_deg: 35.0
   colour: [0.82, 0.75, 0.62]
 - kind: building
-  centre: [50.0, 14.0]
-  size: [8.0, 18.0, 12.0]
+  centre: [49.5, 10.0]
+  size: [8.0, 18.0, 14.0]
   yaw_deg: 28.0
+- kind: building
+  centre: [5.0, -9.5]
+  size: [12.0, 5.0, 9.0]
+  yaw_deg: 25.0
+  colour: [0.75, 0.7, 0.78]
 - kind: tree
   centre: [3.0, -6.5]
   height: 4.0
