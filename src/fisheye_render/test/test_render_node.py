@@ -137,3 +137,11 @@ def test_missing_povray_is_a_clear_start_up_error(capsys):
         rclpy.shutdown(context=ctx)
     assert main(["render_node", "--ros-args", "-p", "povray_executable:=no-povray-here"]) == 1
     assert "install the Debian package 'povray'" in capsys.readouterr().err
+
+
+def test_a_bad_scene_is_one_line_at_start_up(capsys, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("width: 2.4\nheight: 3.0\ncorridors:\n- {start: [0, 0], direction: [1, 0], length: 0}\n")
+    assert main(["render_node", "--ros-args", "-p", f"scene:={bad}"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"render_node: scene file {bad}: corridors[0].length must be a finite number in (0, inf], not 0"]
