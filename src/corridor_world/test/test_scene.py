@@ -1,5 +1,6 @@
 """Scene geometry: walls, range, clearance, lateral deviation, inside, loading."""
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -85,3 +86,18 @@ def test_right_turn_scene(tmp_path):
                    (10.0, -5.0, 10.0, 1.0), (8.0, -5.0, 8.0, -1.0), (8.0, -5.0, 10.0, -5.0)}
     assert s.range_along([9.0, 0.0], -math.pi / 2) == pytest.approx(5.0)
     assert s.inside([9.0, -4.0]) and not s.inside([7.0, -2.0])
+
+
+def test_the_benchmark_scenes_load_with_their_distractors():
+    folder = Path(__file__).resolve().parents[3] / "benchmarks" / "scenes"
+    scenes = {p.stem: load_scene(str(p)) for p in sorted(folder.glob("*.yaml"))}
+    assert len(scenes) >= 14
+    for width in ("1.8", "2.6", "3.2"):
+        s = scenes[f"right_turn_w{width}"]
+        assert s.turn == "right" and s.width == float(width) and len(s.corridors) == 2
+    stress = [s for name, s in scenes.items() if name.startswith("stress_")]
+    assert len(stress) >= 4 and all(s.outdoor or s.props for s in stress)
+    slanted = {b.angle_deg for s in stress for d in s.decor for b in d.blinds if b is not None}
+    assert {30.0, 45.0, 60.0} <= slanted
+    yaws = {abs(e.yaw_deg) for s in stress for e in s.exterior if e.kind == "building"}
+    assert any(20.0 <= y <= 35.0 for y in yaws) and sum(s.sun is not None for s in stress) >= 3
