@@ -7,16 +7,16 @@ import pytest
 import rclpy
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from fake_povray import fake_povray
 from nav_msgs.msg import Odometry
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from sensor_msgs.msg import CameraInfo, Image
 
 from fisheye_camera.camera import FisheyeModel
-from fisheye_render.node import QOS, RenderNode, main
+from fisheye_camera.ros import QOS
+from fisheye_render.node import RenderNode, main
 from fisheye_render.renderer import PovrayMissing
-from fake_povray import fake_povray
-
 
 
 class Harness:
@@ -102,6 +102,16 @@ def test_renders_vision_instants_with_the_odom_stamp(harness_factory):
     assert float(values["trace_s"]) > 0.0 and float(values["render_wall_s"]) >= float(values["trace_s"])
 
 
+def test_vision_period_s_selects_the_instants(harness_factory):
+    h = harness_factory(vision_period_s=0.25, width=64, height=48)
+    for stamp in (300_000_000, 500_000_000, 510_000_000, 750_000_000):
+        h.publish_odom(stamp)
+    assert h.spin_until(lambda: len(h.got["diag"]) >= 2, 30.0)
+    h.spin_until(lambda: False, 0.3)
+    assert [_ns(m.header.stamp) for m in h.got["image"]] == [500_000_000, 750_000_000]
+    assert (h.got["image"][0].width, h.got["image"][0].height) == (64, 48)
+
+
 def test_corrupt_render_is_reported_and_never_published(harness_factory, tmp_path, monkeypatch):
     exe = fake_povray(tmp_path, "corrupt", monkeypatch)
     h = harness_factory(povray_executable=exe, width=64, height=48)
@@ -127,3 +137,11 @@ def test_missing_povray_is_a_clear_start_up_error(capsys):
         rclpy.shutdown(context=ctx)
     assert main(["render_node", "--ros-args", "-p", "povray_executable:=no-povray-here"]) == 1
     assert "install the Debian package 'povray'" in capsys.readouterr().err
+
+
+def test_a_bad_scene_is_one_line_at_start_up(capsys, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("width: 2.4\nheight: 3.0\ncorridors:\n- {start: [0, 0], direction: [1, 0], length: 0}\n")
+    assert main(["render_node", "--ros-args", "-p", f"scene:={bad}"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"render_node: scene file {bad}: corridors[0].length must be a finite number in (0, inf], not 0"]
