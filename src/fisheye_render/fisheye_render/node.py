@@ -28,7 +28,7 @@ class RenderNode(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__(NODE_NAME, **kwargs)
-        p = declare_from_yaml(self, "fisheye_render")
+        p = declare_from_yaml(self, "fisheye_render", run=("scene", "width", "height", "vision_period_s"))
         self.model = FisheyeModel.default(p["width"], p["height"], p["fov_deg"])
         quality = RenderQuality(p["quality"], p["antialias"], p["antialias_threshold"], p["threads"])
         renderer = Renderer(load_scene(p["scene"]), self.model, quality, p["render_timeout_s"], p["povray_executable"])
