@@ -14,6 +14,7 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>fisheye_camera</exec_depend>
   <exec_depend>corridor_world</exec_depend>
   <exec_depend>quad_dynamics</exec_depend>
@@ -26,6 +27,8 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-mcap</exec_depend>
   <exec_depend>python3-rosbags</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
+  <!-- pip: foxglove-sdk (requirements.txt); no rosdep key -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -24,6 +24,7 @@ setup(
             "recorder_node = corridor_bringup.recorder_node:main",
             "run_report = corridor_bringup.run_report:main",
             "bag_player = corridor_bringup.bag_player:main",
+            "foxglove_node = corridor_bringup.foxglove_node:main",
         ],
     },
 )

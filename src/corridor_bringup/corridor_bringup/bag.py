@@ -42,6 +42,15 @@ CONTRACT_QOS = Qos(
     avoid_ros_namespace_conventions=False,
 )
 
+# The scene's markers: written once, offered transient-local (latched), so a player or a
+# late subscriber still gets them (docs/INTERFACES.md, "Scene markers in bags and the live view").
+LATCHED_QOS = Qos(
+    history=QosHistory.KEEP_LAST, depth=1, reliability=QosReliability.RELIABLE,
+    durability=QosDurability.TRANSIENT_LOCAL, deadline=QosTime(0, 0), lifespan=QosTime(0, 0),
+    liveliness=QosLiveliness.AUTOMATIC, liveliness_lease_duration=QosTime(0, 0),
+    avoid_ros_namespace_conventions=False,
+)
+
 _MAGIC = b"\x89MCAP0\r\n"
 _FOOTER_WITHOUT_SUMMARY = b"\x02" + struct.pack("<QQQI", 20, 0, 0, 0) + _MAGIC
 
@@ -96,6 +105,13 @@ class RunBag:
         """Append one serialised message, logged at its own stamp."""
         self.writer.write(self.connections[topic], cdr_stamp_ns(data), data)
         self.counts[topic] += 1
+
+    def write_latched(self, topic: str, msgtype: str, data: bytes, log_ns: int) -> None:
+        """Add a transient-local topic holding the one serialised message ``data``, logged at ``log_ns``."""
+        self.connections[topic] = self.writer.add_connection(topic, msgtype, typestore=self.typestore,
+                                                             offered_qos_profiles=[LATCHED_QOS])
+        self.writer.write(self.connections[topic], log_ns, data)
+        self.counts[topic] = 1
 
     def close(self) -> None:
         """Finalise: the full MCAP summary and metadata.yaml."""

@@ -16,6 +16,20 @@ VP_STATUS = "/vp_attitude/status"
 VP_DEBUG_IMAGE = "/vp_attitude/debug_image"
 SETPOINT = "/setpoint"
 DIAGNOSTICS = "/diagnostics"
+SCENE_MARKERS = "/scene/markers"
+"""visualization_msgs/MarkerArray of the scene in bags: the one transient-local topic."""
+
+# Channels of the live Foxglove view (a WebSocket, not ROS topics; docs/INTERFACES.md,
+# "Scene markers in bags and the live view").
+FOXGLOVE_SCENE = "/scene"
+FOXGLOVE_TF = "/tf"
+FOXGLOVE_IMAGES = {IMAGE: IMAGE + "/compressed", VP_DEBUG_IMAGE: VP_DEBUG_IMAGE + "/compressed"}
+FOXGLOVE_SETPOINT_PATH = "/setpoint/path"
+FOXGLOVE_TRUTH_PATH = "/ground_truth/path"
+FOXGLOVE_ODOM_PATH = "/odom/path"
+FOXGLOVE_ATTITUDE_ERROR = "/errors/attitude"
+FOXGLOVE_LATERAL_DEVIATION = "/errors/lateral"
+ODOM_TREE_PREFIX = "odom_"
 
 QOS_DEPTH = 100
 """Every contract topic: reliable, volatile, keep last QOS_DEPTH (a vision period of
