@@ -2,11 +2,13 @@
 
 `ros2 bag play` is missing with the pip wheels. Every message once, in log-time order, stamps
 unchanged; /clock from the bag's time; --rate or as fast as possible; --topics; --remap;
---loop; --wait-for TOPIC gates each image on a reply stamped with the previous image's stamp.
+--loop; --wait-for TOPIC gates each image on a reply stamped with the previous image's stamp;
+--foxglove serves what is played to the Foxglove app (foxglove_node in this process).
 """
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from pathlib import Path
@@ -14,11 +16,13 @@ from pathlib import Path
 import rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rosbags.highlevel import AnyReaderError
 from rosbags.rosbag2 import ReaderError
 
 from corridor_bringup.bag import CONTRACT_TOPICS, cdr_stamp_ns
+from corridor_bringup.foxglove_node import FoxgloveNode
 from corridor_bringup.playback import Pacer, bag_topics, read_messages
 from corridor_bringup.recorder_node import message_class
 
@@ -119,6 +123,16 @@ def parse_remap(items: list[str]) -> dict[str, str]:
     return out
 
 
+def run_scene(bag: Path, scene: str | None) -> str:
+    """``scene``, or the scene of the run's summary.json."""
+    summary = Path(bag) / "summary.json"
+    if scene:
+        return scene
+    if not summary.exists():
+        raise ValueError(f"--foxglove: {bag} has no summary.json; give --scene")
+    return json.loads(summary.read_text())["scene"]
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     parser = argparse.ArgumentParser(prog="bag_player", description=__doc__.splitlines()[0])
@@ -132,18 +146,24 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--wait-timeout", type=float, default=10.0, help="seconds to wait for a reply")
     parser.add_argument("--image-topic", default="/fisheye/image_raw")
     parser.add_argument("--delay", type=float, default=1.0, help="seconds before playing (discovery)")
+    parser.add_argument("--foxglove", action="store_true", help="serve the played run on the Foxglove WebSocket")
+    parser.add_argument("--scene", help="with --foxglove: the run's scene (default: from its summary.json)")
     args, ros_args = parser.parse_known_args(argv)
     try:
         remap = parse_remap(args.remap)
         rclpy.init(args=ros_args)
         player = BagPlayer(args.bag, args.topics, remap, 0.0 if args.fast else args.rate, args.wait_for,
                            args.wait_timeout, args.image_topic)
+        nodes = [player]
+        if args.foxglove:
+            nodes.append(FoxgloveNode(parameter_overrides=[Parameter("scene", value=run_scene(args.bag, args.scene))]))
     except (ValueError, OSError, AnyReaderError, ReaderError) as e:
         print(f"error: {e}", file=sys.stderr)
         rclpy.try_shutdown()
         return 1
     executor = SingleThreadedExecutor()
-    executor.add_node(player)
+    for node in nodes:
+        executor.add_node(node)
     try:
         player.spin_for(executor, args.delay)
         player.play(executor, loop=args.loop)
@@ -156,6 +176,7 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     finally:
         executor.shutdown()
-        player.destroy_node()
+        for node in nodes:
+            node.destroy_node()
         rclpy.try_shutdown()
     return 0
