@@ -8,6 +8,7 @@ the vision's attitude error and the lateral deviation from the corridor's centre
 """
 from __future__ import annotations
 
+import json
 from collections import OrderedDict
 from collections.abc import Sequence
 
@@ -33,7 +34,8 @@ Quat = Sequence[float]
 TRUTH_MEMORY = 64
 """Sampled true attitudes kept for the vision's answer (it arrives after the truth)."""
 _Q_BASE_CAM = Rotation.from_matrix(R_BASE_CAM).as_quat()
-_SCALAR_SCHEMA = {"type": "object", "properties": {"value": {"type": "number"}}}
+_SCALAR_SCHEMA = foxglove.Schema(name="corridor.Scalar", encoding="jsonschema", data=json.dumps(
+    {"type": "object", "properties": {"value": {"type": "number"}}}).encode())
 
 
 def timestamp(t_ns: int) -> Timestamp:
@@ -135,7 +137,7 @@ class FoxgloveView(ServerListener):
         self.paths = {name: (PathSampler(path_spacing_m), PosesInFrameChannel(name, context=ctx)) for name in
                       (contract.FOXGLOVE_SETPOINT_PATH, contract.FOXGLOVE_TRUTH_PATH, contract.FOXGLOVE_ODOM_PATH)}
         self.status = LogChannel(contract.VP_STATUS, context=ctx)
-        self.errors = {name: foxglove.Channel(name, schema=_SCALAR_SCHEMA, context=ctx)
+        self.errors = {name: foxglove.Channel(name, schema=_SCALAR_SCHEMA, message_encoding="json", context=ctx)
                        for name in (contract.FOXGLOVE_ATTITUDE_ERROR, contract.FOXGLOVE_LATERAL_DEVIATION)}
         self.truth_at: OrderedDict[int, tuple[float, ...]] = OrderedDict()
         self.server = foxglove.start_server(name="corridor fisheye", host=host, port=port, context=ctx,
@@ -156,7 +158,7 @@ class FoxgloveView(ServerListener):
 
     def _path(self, name: str, t_ns: int, position: Vec3, quaternion_xyzw: Quat) -> None:
         sampler, channel = self.paths[name]
-        if sampler.add(position, quaternion_xyzw):
+        if sampler.add(position, quaternion_xyzw) and channel.has_sinks():
             channel.log(sampler.message(t_ns), log_time=t_ns)
 
     def truth(self, t_ns: int, position: Vec3, quaternion_xyzw: Quat) -> None:
@@ -165,14 +167,18 @@ class FoxgloveView(ServerListener):
         self.truth_at[t_ns] = tuple(quaternion_xyzw)
         while len(self.truth_at) > TRUTH_MEMORY:
             self.truth_at.popitem(last=False)
-        self.tf.log(vehicle_transforms(t_ns, position, quaternion_xyzw), log_time=t_ns)
+        if self.tf.has_sinks():
+            self.tf.log(vehicle_transforms(t_ns, position, quaternion_xyzw), log_time=t_ns)
         self._path(contract.FOXGLOVE_TRUTH_PATH, t_ns, position, quaternion_xyzw)
-        deviation = float(self.scene.lateral_deviation(np.asarray(position[:2], dtype=float)))
-        self.errors[contract.FOXGLOVE_LATERAL_DEVIATION].log({"value": deviation}, log_time=t_ns)
+        lateral = self.errors[contract.FOXGLOVE_LATERAL_DEVIATION]
+        if lateral.has_sinks():
+            deviation = float(self.scene.lateral_deviation(np.asarray(position[:2], dtype=float)))
+            lateral.log({"value": deviation}, log_time=t_ns)
 
     def estimate(self, t_ns: int, position: Vec3, quaternion_xyzw: Quat) -> None:
         """The odometry's estimate: the prefixed frame tree and its path."""
-        self.tf.log(vehicle_transforms(t_ns, position, quaternion_xyzw, contract.ODOM_TREE_PREFIX), log_time=t_ns)
+        if self.tf.has_sinks():
+            self.tf.log(vehicle_transforms(t_ns, position, quaternion_xyzw, contract.ODOM_TREE_PREFIX), log_time=t_ns)
         self._path(contract.FOXGLOVE_ODOM_PATH, t_ns, position, quaternion_xyzw)
 
     def setpoint(self, t_ns: int, position: Vec3, quaternion_xyzw: Quat) -> None:

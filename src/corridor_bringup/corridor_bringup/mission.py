@@ -101,6 +101,12 @@ class Child:
 # Start order: the recorder first; the simulator (the clock and the lockstep) last.
 NODES = (("recorder_node", "corridor_bringup"), ("planner_node", "setpoint_planner"),
          ("vp_attitude_node", "vp_attitude"), ("render_node", "fisheye_render"), ("dynamics_node", "quad_dynamics"))
+FOXGLOVE = ("foxglove_node", "corridor_bringup")
+
+
+def run_nodes(args: argparse.Namespace) -> tuple:
+    """NODES, and with --foxglove the live view, started before the simulator."""
+    return NODES[:-1] + (FOXGLOVE,) + NODES[-1:] if args.foxglove else NODES
 
 
 def run_parameters(args: argparse.Namespace, bag: Path) -> dict[str, dict]:
@@ -108,7 +114,8 @@ def run_parameters(args: argparse.Namespace, bag: Path) -> dict[str, dict]:
     width, height = (int(v) for v in args.resolution.lower().split("x"))
     sim = {"use_sim_time": "true"}
     values = {
-        "recorder_node": {**sim, "bag_path": bag},
+        "recorder_node": {**sim, "bag_path": bag, "scene": args.scene},
+        "foxglove_node": {**sim, "scene": args.scene},
         "planner_node": {**sim, "scene": args.scene},
         "vp_attitude_node": {**sim},
         "render_node": {**sim, "scene": args.scene, "period": args.vision_period, "width": width, "height": height},
@@ -127,7 +134,7 @@ def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path, monitor: Mon
     """Every node through run_node.sh; the simulator once the vision chain is up."""
     values = run_parameters(args, bag)
     children = []
-    for exe, pkg in NODES:
+    for exe, pkg in run_nodes(args):
         # Node-scoped, or the params file's node-scoped value would win over a plain -p.
         overrides = [a for k, v in values[exe].items() for a in ("-p", f"{exe}:{k}:={v}")]
         if exe == "dynamics_node":
@@ -278,7 +285,7 @@ def parse_params(items: list[str]) -> dict[str, dict[str, str]]:
     for item in items:
         exe, _, rest = item.partition(":")
         name, sep, value = rest.partition(":=")
-        names = [n for n, _ in NODES]
+        names = [n for n, _ in (*NODES, FOXGLOVE)]
         if not sep or not name or exe not in names:
             raise argparse.ArgumentTypeError(f"--param {item!r}: expected NODE:NAME:=VALUE, NODE one of {names}")
         out.setdefault(exe, {})[name] = value
@@ -297,6 +304,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--name", default="", help="run folder name; empty: <date>-<time>_<scene>_seed<N>")
     parser.add_argument("--param", action="append", default=[], metavar="NODE:NAME:=VALUE",
                         help="override one node parameter, e.g. planner_node:step_m:=0.5 (repeatable)")
+    parser.add_argument("--foxglove", action="store_true", help="serve the run live to the Foxglove app (foxglove_node)")
     parser.add_argument("--startup-timeout", type=float, default=60.0, help="wall seconds for the nodes to come up")
     parser.add_argument("--run-node", required=True, help=argparse.SUPPRESS)  # sim.sh passes scripts/run_node.sh
     args = parser.parse_args(argv)

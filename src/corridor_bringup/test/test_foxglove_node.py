@@ -1,10 +1,12 @@
 """foxglove_node with the renderer and the vision on test_turn at 320x240: a real WebSocket
 client (foxglove.sdk.v1, the SDK's name of foxglove.websocket.v1) gets the server info and
 the advertisements, subscribes, and decodes the scene, both images, the frames and the status."""
+import argparse
 import asyncio
 import json
 import threading
 import time
+from pathlib import Path
 
 import cv2
 import numpy as np
@@ -15,6 +17,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 
 from corridor_bringup.foxglove_node import FoxgloveNode
+from corridor_bringup.mission import NODES, parse_params, run_nodes
 from corridor_world.boxes import scene_boxes
 from corridor_world.scene import load_scene
 from fisheye_camera import contract
@@ -23,6 +26,7 @@ from fisheye_render.node import RenderNode
 from foxglove_client import Decoder, collect, double
 from vp_attitude.node import VpAttitudeNode
 
+REPO = Path(__file__).resolve().parents[3]
 WIDTH, HEIGHT = 320, 240
 POSITION = (2.0, 0.3, 1.5)
 IMAGES = tuple(contract.FOXGLOVE_IMAGES.values())
@@ -140,3 +144,28 @@ def test_a_websocket_client_sees_the_scene_the_images_and_the_frames(live):
     assert json.loads(messages[contract.FOXGLOVE_LATERAL_DEVIATION][0]) == {"value": pytest.approx(0.3, abs=1e-9)}
     path = decoder.decode("foxglove.PosesInFrame", messages[contract.FOXGLOVE_TRUTH_PATH][0])
     assert path["frame_id"] == [b"world"] and len(path["poses"]) == 1
+
+
+def test_sim_foxglove_starts_the_view_before_the_simulator():
+    with_view = [exe for exe, _ in run_nodes(argparse.Namespace(foxglove=True))]
+    assert with_view == [exe for exe, _ in NODES[:-1]] + ["foxglove_node", "dynamics_node"]
+    assert run_nodes(argparse.Namespace(foxglove=False)) == NODES
+    assert parse_params(["foxglove_node:port:=9000"]) == {"foxglove_node": {"port": "9000"}}
+
+
+def test_the_layout_shows_the_view_channels_and_the_bag_topics():
+    layout = json.loads((REPO / "docs" / "foxglove_layout.json").read_text())
+    panels = layout["configById"]
+    images = {c["imageMode"]["imageTopic"] for k, c in panels.items() if k.startswith("Image!")}
+    assert images == set(contract.FOXGLOVE_IMAGES.values())
+    plotted = {p["value"].split(".")[0] for k, c in panels.items() if k.startswith("Plot!") for p in c["paths"]}
+    assert plotted == {contract.FOXGLOVE_ATTITUDE_ERROR, contract.FOXGLOVE_LATERAL_DEVIATION}
+    assert panels["RosOut!vision_status"]["topicToRender"] == contract.VP_STATUS
+    shown = {t for t, s in panels["3D!corridor"]["topics"].items() if s["visible"]}
+    assert shown == {contract.FOXGLOVE_SCENE, contract.SCENE_MARKERS, contract.FOXGLOVE_TRUTH_PATH,
+                     contract.FOXGLOVE_ODOM_PATH, contract.FOXGLOVE_SETPOINT_PATH, contract.SETPOINT,
+                     contract.GROUND_TRUTH, contract.ODOM}
+    # Every panel of configById is placed in the mosaic, once.
+    def leaves(node):
+        return [node] if isinstance(node, str) else leaves(node["first"]) + leaves(node["second"])
+    assert sorted(leaves(layout["layout"])) == sorted(panels)
