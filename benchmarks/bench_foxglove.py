@@ -5,15 +5,18 @@ against sim.sh without it, alternating, on the same scene and seed.
 
 The figure is summary.json's wall_time_s / render_time_s (the wall time of the run per second
 of POV-Ray time: the renderer is the lockstep's bottleneck, so the ratio is steadier than the
-wall time on a shared machine). The client subscribes to every advertised channel and reads
-every message, as the Foxglove app with the layout open does. Prints one line per run, then
-the median ratio with and without the view.
+wall time on a shared machine), and beside it the CPU seconds of the whole run (every node,
+sim.sh's set-up included: getrusage of the reaped children), which load on the machine does
+not inflate. The client subscribes to every advertised channel and reads every message, as the
+Foxglove app with the layout open does; its own CPU is not counted. Prints one line per run,
+then the medians with and without the view.
 """
 from __future__ import annotations
 
 import argparse
 import asyncio
 import json
+import resource
 import socket
 import statistics
 import subprocess
@@ -66,18 +69,21 @@ def run(args: argparse.Namespace, out: Path, name: str, foxglove: bool) -> dict:
         cmd += ["--foxglove", "--param", f"foxglove_node:port:={port}"]
         client = threading.Thread(target=lambda: asyncio.run(drain(f"ws://127.0.0.1:{port}", stop, counts)))
         client.start()
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900, check=False)
     finally:
         stop.set()
         if client is not None:
             client.join()
     if proc.returncode != 0:
         raise SystemExit(f"{name}: sim.sh exit {proc.returncode}\n{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}")
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu_s = after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime
     summary = json.loads((out / name / "summary.json").read_text())
     return {"name": name, "foxglove": foxglove, "wall_s": summary["wall_time_s"],
             "render_s": summary["render_time_s"], "ratio": summary["wall_time_s"] / summary["render_time_s"],
-            "frames": summary["vision_frames"], **counts}
+            "cpu_s": cpu_s, "frames": summary["vision_frames"], **counts}
 
 
 def main() -> None:
@@ -96,9 +102,10 @@ def main() -> None:
             print(json.dumps({**row, "at": time.strftime("%H:%M:%S")}), flush=True)
     for foxglove in (False, True):
         ratios = [r["ratio"] for r in rows if r["foxglove"] is foxglove]
+        cpu = [r["cpu_s"] for r in rows if r["foxglove"] is foxglove]
         print(f"{'with the view and a client' if foxglove else 'without the view':28s} "
-              f"wall/render median {statistics.median(ratios):.3f} over {len(ratios)} runs: "
-              + ", ".join(f"{v:.3f}" for v in ratios))
+              f"wall/render median {statistics.median(ratios):.3f} ({', '.join(f'{v:.3f}' for v in ratios)}); "
+              f"CPU s median {statistics.median(cpu):.2f} ({', '.join(f'{v:.2f}' for v in cpu)})")
 
 
 if __name__ == "__main__":

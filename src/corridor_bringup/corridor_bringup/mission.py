@@ -105,8 +105,8 @@ FOXGLOVE = ("foxglove_node", "corridor_bringup")
 
 
 def run_nodes(args: argparse.Namespace) -> tuple:
-    """NODES, and with --foxglove the live view, started before the simulator."""
-    return NODES[:-1] + (FOXGLOVE,) + NODES[-1:] if args.foxglove else NODES
+    """NODES, and with --foxglove the live view after the recorder (up well before t_0)."""
+    return NODES[:1] + (FOXGLOVE,) + NODES[1:] if args.foxglove else NODES
 
 
 def run_parameters(args: argparse.Namespace, bag: Path) -> dict[str, dict]:

@@ -146,9 +146,10 @@ def test_a_websocket_client_sees_the_scene_the_images_and_the_frames(live):
     assert path["frame_id"] == [b"world"] and len(path["poses"]) == 1
 
 
-def test_sim_foxglove_starts_the_view_before_the_simulator():
+def test_sim_foxglove_starts_the_view_with_the_recorder_and_the_simulator_last():
     with_view = [exe for exe, _ in run_nodes(argparse.Namespace(foxglove=True))]
-    assert with_view == [exe for exe, _ in NODES[:-1]] + ["foxglove_node", "dynamics_node"]
+    assert with_view == ["recorder_node", "foxglove_node", "planner_node", "vp_attitude_node", "render_node",
+                         "dynamics_node"]
     assert run_nodes(argparse.Namespace(foxglove=False)) == NODES
     assert parse_params(["foxglove_node:port:=9000"]) == {"foxglove_node": {"port": "9000"}}
 
