@@ -106,6 +106,7 @@ def main() -> None:
         print(f"{'with the view and a client' if foxglove else 'without the view':28s} "
               f"wall/render median {statistics.median(ratios):.3f} ({', '.join(f'{v:.3f}' for v in ratios)}); "
               f"CPU s median {statistics.median(cpu):.2f} ({', '.join(f'{v:.2f}' for v in cpu)})")
+    print(f"run folders in {out}")
 
 
 if __name__ == "__main__":
