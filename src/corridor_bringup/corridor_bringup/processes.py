@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from corridor_bringup.monitor import MonitorNode
-from corridor_bringup.run_options import NODES, RunOptions
+from corridor_bringup.run_options import RunOptions
 from fisheye_camera.contract import CAMERA_INFO, GROUND_TRUTH, IMAGE, ODOM, SETPOINT, VP_STATUS
 from fisheye_camera.share import share_dir
 
@@ -38,7 +38,8 @@ def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:
     sim = {"use_sim_time": "true"}
     scene, period = opts.scene_name, opts.vision_period_s
     values = {
-        "recorder_node": {**sim, "bag_path": bag},
+        "recorder_node": {**sim, "bag_path": bag, "scene": scene},
+        "foxglove_node": {**sim, "scene": scene},
         "planner_node": {**sim, "scene": scene},
         "vp_attitude_node": {**sim},
         "render_node": {**sim, "scene": scene, "vision_period_s": period, "width": opts.width, "height": opts.height},
@@ -57,7 +58,7 @@ def start_nodes(opts: RunOptions, bag: Path, log_dir: Path, monitor: MonitorNode
     """Every node through run_node.sh; the simulator once the vision chain is up."""
     values = run_parameters(opts, bag)
     children: list[Child] = []
-    for exe, pkg in NODES:
+    for exe, pkg in opts.nodes():
         # Node-scoped, or the params file's node-scoped value would win over a plain -p.
         overrides = [a for k, v in values[exe].items() for a in ("-p", f"{exe}:{k}:={v}")]
         if exe == "dynamics_node":

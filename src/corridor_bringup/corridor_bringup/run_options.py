@@ -18,6 +18,8 @@ NODES = (("recorder_node", "corridor_bringup"), ("planner_node", "setpoint_plann
          ("vp_attitude_node", "vp_attitude"), ("render_node", "fisheye_render"), ("dynamics_node", "quad_dynamics"))
 """(executable, package) in start order: the recorder first; the simulator (the clock and
 the lockstep) last."""
+FOXGLOVE = ("foxglove_node", "corridor_bringup")
+"""The live view (``--foxglove``): started right after the recorder, well before t_0."""
 
 PHYSICS_STEP_NS = 1_000_000
 """The vision period must be a whole number of physics steps (quad_dynamics, 1 ms)."""
@@ -45,6 +47,11 @@ class RunOptions:
     params: dict[str, dict[str, str]]
     startup_timeout_s: float
     run_node: str
+    foxglove: bool = False
+
+    def nodes(self) -> tuple[tuple[str, str], ...]:
+        """NODES, and with --foxglove the live view after the recorder."""
+        return NODES[:1] + (FOXGLOVE,) + NODES[1:] if self.foxglove else NODES
 
 
 def parse_resolution(text: str) -> tuple[int, int]:
@@ -61,7 +68,7 @@ def parse_resolution(text: str) -> tuple[int, int]:
 
 def parse_params(items: list[str]) -> dict[str, dict[str, str]]:
     """NODE:NAME:=VALUE overrides, by node."""
-    names = [n for n, _ in NODES]
+    names = [n for n, _ in (*NODES, FOXGLOVE)]
     out: dict[str, dict[str, str]] = {}
     for item in items:
         exe, _, rest = item.partition(":")
@@ -100,7 +107,7 @@ def check(args: argparse.Namespace) -> RunOptions:
     return RunOptions(scene_name=args.scene, scene=scene, seed=args.seed, duration_s=duration,
                       vision_period_s=period, width=width, height=height, out=Path(args.out), name=name,
                       params=parse_params(args.param), startup_timeout_s=args.startup_timeout,
-                      run_node=args.run_node)
+                      run_node=args.run_node, foxglove=args.foxglove)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -123,6 +130,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--name", default="", help="run folder name; empty: <date>-<time>_<scene>_seed<N>")
     p.add_argument("--param", action="append", default=[], metavar="NODE:NAME:=VALUE",
                    help="override one node parameter, e.g. planner_node:step_m:=0.5 (repeatable)")
+    p.add_argument("--foxglove", action="store_true", help="serve the run live to the Foxglove app (foxglove_node)")
     p.add_argument("--startup-timeout", type=float, default=60.0, help="wall seconds for the nodes to come up")
     p.add_argument("--run-node", required=True, help=argparse.SUPPRESS)  # sim.sh passes scripts/run_node.sh
     return p
