@@ -39,13 +39,14 @@ def _interrupt(signum, frame) -> None:
 def fly(children: list[Child], monitor: MonitorNode, progress: Progress, duration_s: float) -> list[Child]:
     """Spin the monitor and print progress until the run ends; the children that died."""
     tty = sys.stdout.isatty()
-    last_print, complete_wall = 0.0, None
+    last_print, complete_wall, faults = 0.0, None, (0, 0)
     while True:
         monitor.spin_once(0.05)
         died = [c for c in children if c.proc.poll() is not None]
         wall = time.monotonic() - progress.first_wall if progress.first_wall else 0.0
-        if time.monotonic() - last_print > (1.0 if tty else 10.0):
-            last_print = time.monotonic()
+        now_faults = (progress.render_failures, progress.lockstep_timeouts)
+        if time.monotonic() - last_print > (1.0 if tty else 10.0) or now_faults != faults:
+            last_print, faults = time.monotonic(), now_faults  # a new fault shows at once
             print(("\r" if tty else "") + progress.line(wall), end="" if tty else "\n", flush=True)
         if died:
             monitor.drain(0.5)  # a crashing simulator reports on /diagnostics before it exits
