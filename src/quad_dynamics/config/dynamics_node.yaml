@@ -6,11 +6,8 @@ dynamics_node:
     odom_rate_hz: 100.0            # /odom, /ground_truth/odom, /range/front rate, sim time
     clock_rate_hz: 10.0            # /clock rate, sim time (a multiple of the odometry period); also at every vision instant
     start_pose: [1.0, 0.0, 1.5, 0.0]   # hover start: x, y, z (m, world) and yaw (rad)
-    seed: 0                        # seed of the measurement noise
-    noise_position_m: 0.005        # sigma of the position noise seen by the controller and on /odom, m
-    noise_attitude_rad: 0.002      # sigma of each Euler angle's noise, rad
-    noise_velocity_mps: 0.01       # sigma of the velocity noise, m/s
-    noise_rate_radps: 0.005        # sigma of each body rate's noise, rad/s
+    seed: 0                        # seed of every sensor error (noise, biases, scale errors)
+    noise_profile: mems            # what the vehicle knows of its state (quadrotor.yaml noise_profiles): ideal (white noise, the seed's), mems, degraded
     scene: two_corridors           # fisheye_render scene (name or path): walls for /range/front and collisions
     collision_radius_m: 0.48       # vehicle radius for wall contact: arm d + rotor r, m
     floor_contact_height_m: 0.1    # centre-of-mass height at which the vehicle touches the floor, m
@@ -18,9 +15,9 @@ dynamics_node:
     range_min_m: 0.05              # /range/front min_range, m
     range_max_m: 50.0              # /range/front max_range (beyond: +inf, REP-117), m
     range_fov_rad: 0.05            # /range/front field_of_view, rad
-    lockstep: true                 # hold at every vision instant until /setpoint stamped t_k arrives
+    lockstep: true                 # hold at every vision instant until an accepted /setpoint stamped t_k arrives
     vision_period_s: 1.0           # vision instants t_k = k * vision_period, s
-    lockstep_timeout_s: 30.0       # wall seconds to wait for /setpoint at t_k before going on
+    lockstep_timeout_s: 5.0        # wall seconds to wait for an accepted /setpoint at t_k before going on (a 640x480 frame takes 0.5-2 s)
     startup_timeout_s: 30.0        # wall seconds to wait for a /setpoint publisher before t_0
     startup_settle_s: 1.0          # wall seconds after a /setpoint publisher appeared, for discovery
     real_time_factor: 1.0          # free-running mode (lockstep false): sim speed / wall-clock speed

@@ -49,3 +49,46 @@ gains:
     P_att: 300.0
     D_att: 0.2
     tilt_max: 0.4    # 23 deg: needs 1.09 M g of thrust to hold altitude, inside the 1.35 M g margin
+
+# What the vehicle knows of its own state: the controller and /odom use the estimate
+# (quad_dynamics/navigation.py), never the truth. dynamics_node's `noise_profile` picks one.
+# model white: the true state plus Gaussian noise of these sigmas (the seed's Fig. 4.3).
+# model inertial: IMU + downward optical flow + downward rangefinder (quad_dynamics/imu.py),
+#   densities continuous-time; turn-on errors are drawn once per seed (sigma given here).
+# Sources of the figures: the package README, "Navigation profiles".
+noise_profiles:
+  ideal:
+    model: white
+    position_m: 0.005            # sigma of x, y, z, m
+    attitude_rad: 0.002          # sigma of each Euler angle, rad
+    velocity_mps: 0.01           # sigma of each velocity component, m/s
+    rate_radps: 0.005            # sigma of each body rate, rad/s
+  mems:                          # a good MEMS IMU (ADIS16448 class), calibrated at rest; no magnetometer
+    model: inertial
+    gyro_noise_density: 1.7e-4   # angle random walk, rad/s/sqrt(Hz)
+    gyro_bias_walk: 3.0e-5       # rate random walk, rad/s^2/sqrt(Hz)
+    gyro_turn_on_bias: 3.0e-4    # residual bias after the at-rest calibration, sigma, rad/s (1.0 deg/min of yaw)
+    accel_noise_density: 2.0e-3  # velocity random walk, m/s^2/sqrt(Hz)
+    accel_turn_on_bias: 0.02     # residual accelerometer bias, sigma, m/s^2
+    flow_noise_density: 0.02     # optical-flow velocity noise, m/s/sqrt(Hz)
+    flow_scale_error: 0.02       # flow scale factor error, sigma (2 % of the distance flown)
+    flow_bias: 0.005             # flow velocity bias, sigma, m/s
+    range_noise_density: 0.002   # rangefinder noise, m/sqrt(Hz) (1.4 cm per sample at 50 Hz)
+  degraded:                      # a poor IMU, badly calibrated, and a poor flow sensor
+    model: inertial
+    gyro_noise_density: 5.0e-4
+    gyro_bias_walk: 1.0e-4
+    gyro_turn_on_bias: 2.0e-3    # 6.9 deg/min of yaw
+    accel_noise_density: 4.0e-3
+    accel_turn_on_bias: 0.1
+    flow_noise_density: 0.05
+    flow_scale_error: 0.06
+    flow_bias: 0.02
+    range_noise_density: 0.005
+
+# Gains of the inertial model's filters (quad_dynamics/navigation.py).
+navigation_filter:
+  attitude_kp: 0.2               # Mahony proportional gain on the gravity-direction error, rad/s
+  attitude_ki: 0.01              # Mahony integral gain (gyro-bias estimate), rad/s^2
+  velocity_bandwidth: 2.0        # flow / accelerometer blend of the horizontal velocity, rad/s
+  height_bandwidth: 3.0          # rangefinder / accelerometer blend of the height (critically damped), rad/s

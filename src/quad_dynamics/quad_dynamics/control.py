@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import math
 
-from .model import Mixer
+from .model import Mixer, euler_rates
 from .params import GainSet, VehicleParams
+from .state import P, PITCH, Q, R, ROLL, VX, VY, VZ, X, Y, YAW, Z
 
 
 def wrap_angle(a: float) -> float:
@@ -30,23 +31,19 @@ class CascadedPD:
         self._cT, self._cTau, self._cQ = 4.0 * v.b, 4.0 * v.d * v.b, 8.0 * v.k
 
     def rotor_speeds(self, s, setpoint) -> tuple[float, float, float, float]:
-        """Signed rotor speeds for measured state s (model.py layout) and setpoint (x, y, z, yaw)."""
+        """Signed rotor speeds for the estimated state s (state.py) and setpoint (x, y, z, yaw)."""
         g = self.g
-        yaw, pitch, roll = s[3], s[4], s[5]
-        p, q, r = s[9], s[10], s[11]
-        cp, sp = math.cos(pitch), math.sin(pitch)
-        cr, sr = math.cos(roll), math.sin(roll)
-        u = (q * sr + r * cr) / cp  # Euler rates through W^-1 (eq. B.6)
-        yaw_rate, pitch_rate, roll_rate = u, q * cr - r * sr, p + u * sp
+        yaw, pitch, roll = s[YAW], s[PITCH], s[ROLL]
+        yaw_rate, pitch_rate, roll_rate = euler_rates(pitch, roll, s[P], s[Q], s[R])  # eq. B.6
         # altitude (C.3) with the hover feed-forward w0 (C.4)
-        w_t = g.P_z * ((setpoint[2] - s[2]) - g.D_z * s[8]) + self.omega0
+        w_t = g.P_z * ((setpoint[Z] - s[Z]) - g.D_z * s[VZ]) + self.omega0
         # yaw (C.5)
-        w_psi = g.P_yaw * (wrap_angle(setpoint[3] - yaw) - g.D_yaw * yaw_rate)
+        w_psi = g.P_yaw * (wrap_angle(setpoint[YAW] - yaw) - g.D_yaw * yaw_rate)
         # xy error and velocity in the yaw-aligned frame {V} (C.6)
         cy, sy = math.cos(yaw), math.sin(yaw)
-        ex, ey = setpoint[0] - s[0], setpoint[1] - s[1]
+        ex, ey = setpoint[X] - s[X], setpoint[Y] - s[Y]
         exv, eyv = cy * ex + sy * ey, -sy * ex + cy * ey
-        vxv, vyv = cy * s[6] + sy * s[7], -sy * s[6] + cy * s[7]
+        vxv, vyv = cy * s[VX] + sy * s[VY], -sy * s[VX] + cy * s[VY]
         # tilt demands: +pitch accelerates along +x_V, +roll along -y_V (FLU)
         lim = g.tilt_max
         pitch_d = min(max(g.P_xy * (exv - g.D_xy * vxv), -lim), lim)

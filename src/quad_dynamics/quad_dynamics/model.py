@@ -8,12 +8,8 @@ torque is -k w|w| e3 (eq. 2.2), with the rotors numbered as in eq. 2.11:
 1 front (+x_B), 2 left (+y_B), 3 back, 4 right; 1 and 3 spin counter-clockwise seen from
 above (positive signed speed about +z_B), 2 and 4 clockwise.
 
-State (plain floats, the seed's eq. C.8 order):
-    [x, y, z, yaw, pitch, roll, vx, vy, vz, p, q, r]
-position and velocity in {W}, ZYX Euler angles n = (yaw, pitch, roll) with
-R_world_base = Rz(yaw) Ry(pitch) Rx(roll), body angular velocity Omega = (p, q, r) in {B}.
-
-Plain Python floats (math) instead of small numpy arrays: about 20x faster per call.
+The state is a list of plain floats named in state.py. Plain Python floats (math) instead
+of small numpy arrays: about 20x faster per call.
 """
 from __future__ import annotations
 
@@ -22,36 +18,45 @@ import math
 import numpy as np
 
 from .params import VehicleParams
+from .state import P, PITCH, Q, R, ROLL, VELOCITY, VX, VY, VZ, YAW
 
 ROTOR_SIGNS = (1.0, -1.0, 1.0, -1.0)  # spin direction about +z_B: 1, 3 CCW; 2, 4 CW (eq. 2.11)
-N_STATE = 12
+
+
+def rotation_rows(yaw: float, pitch: float, roll: float) -> tuple[float, ...]:
+    """R_world_base = Rz(yaw) Ry(pitch) Rx(roll), row-major as 9 floats (r00, r01, ..., r22)."""
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    cp, sp = math.cos(pitch), math.sin(pitch)
+    cr, sr = math.cos(roll), math.sin(roll)
+    return (cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+            sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+            -sp, cp * sr, cp * cr)
 
 
 def rotation_world_base(yaw: float, pitch: float, roll: float) -> np.ndarray:
     """R_world_base = Rz(yaw) Ry(pitch) Rx(roll) (3x3)."""
-    cy, sy = math.cos(yaw), math.sin(yaw)
-    cp, sp = math.cos(pitch), math.sin(pitch)
-    cr, sr = math.cos(roll), math.sin(roll)
-    return np.array(
-        [
-            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-            [-sp, cp * sr, cp * cr],
-        ]
-    )
+    return np.array(rotation_rows(yaw, pitch, roll)).reshape(3, 3)
 
 
-def inverse_wronskian(pitch: float, roll: float) -> np.ndarray:
-    """W^-1 (Annex B, eq. B.6): body rates (p, q, r) -> Euler rates (yaw', pitch', roll')."""
-    cp, sp = math.cos(pitch), math.sin(pitch)
+def quaternion(yaw: float, pitch: float, roll: float) -> tuple[float, float, float, float]:
+    """R_world_base = Rz(yaw) Ry(pitch) Rx(roll) as a unit quaternion (x, y, z, w)."""
+    cy, sy = math.cos(0.5 * yaw), math.sin(0.5 * yaw)
+    cp, sp = math.cos(0.5 * pitch), math.sin(0.5 * pitch)
+    cr, sr = math.cos(0.5 * roll), math.sin(0.5 * roll)
+    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy)
+
+
+def body_velocity(s) -> np.ndarray:
+    """The state's velocity in {B} (what nav_msgs/Odometry's twist carries)."""
+    return rotation_world_base(s[YAW], s[PITCH], s[ROLL]).T @ np.array(s[VELOCITY])
+
+
+def euler_rates(pitch: float, roll: float, p: float, q: float, r: float) -> tuple[float, float, float]:
+    """n' = W^-1 Omega (Annex B, eq. B.6): body rates (p, q, r) -> (yaw', pitch', roll')."""
     cr, sr = math.cos(roll), math.sin(roll)
-    return np.array(
-        [
-            [0.0, sr, cr],
-            [0.0, cr * cp, -sr * cp],
-            [cp, sr * sp, cr * sp],
-        ]
-    ) / cp
+    yaw_rate = (q * sr + r * cr) / math.cos(pitch)
+    return yaw_rate, q * cr - r * sr, p + yaw_rate * math.sin(pitch)
 
 
 def rotor_positions(v: VehicleParams) -> tuple[tuple[float, float, float], ...]:
@@ -113,9 +118,8 @@ class Quadrotor:
         Uses the body-frame velocity (Corke's code feeds the world velocity).
         """
         v = self.v
-        R = rotation_world_base(s[3], s[4], s[5])
-        vb = R.T @ np.array(s[6:9])
-        o = (s[9], -s[10], -s[11])  # body rates, FRD
+        vb = body_velocity(s)
+        o = (s[P], -s[Q], -s[R])  # body rates, FRD
         vel = (vb[0], -vb[1], -vb[2])  # body velocity, FRD
         fsum = [0.0, 0.0, 0.0]
         tsum = [0.0, 0.0, 0.0]
@@ -149,30 +153,19 @@ class Quadrotor:
     def derivative(self, s, wr) -> list[float]:
         """State derivative for a body wrench wr = (fx, fy, fz, tx, ty, tz) (eqs. 2.4-2.7)."""
         fx, fy, fz, tx, ty, tz = wr
-        cy, sy = math.cos(s[3]), math.sin(s[3])
-        cp, sp = math.cos(s[4]), math.sin(s[4])
-        cr, sr = math.cos(s[5]), math.sin(s[5])
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_rows(s[YAW], s[PITCH], s[ROLL])
+        p, q, r = s[P], s[Q], s[R]
         im = self._im
-        # eq. 2.5: m v' = -m g e3 + R_world_base f
-        r00, r01, r02 = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
-        r10, r11, r12 = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
-        r20, r21, r22 = -sp, cp * sr, cp * cr
-        p, q, r = s[9], s[10], s[11]
-        # eq. 2.6: n' = W^-1 Omega (Annex B)
-        u = (q * sr + r * cr) / cp
         jx, jy, jz = self._J
-        # eq. 2.7: J Omega' = -Omega x J Omega + tau
         return [
-            s[6],
-            s[7],
-            s[8],
-            u,
-            q * cr - r * sr,
-            p + u * sp,
-            (r00 * fx + r01 * fy + r02 * fz) * im,
+            s[VX],
+            s[VY],
+            s[VZ],
+            *euler_rates(s[PITCH], s[ROLL], p, q, r),  # eq. 2.6 (Annex B)
+            (r00 * fx + r01 * fy + r02 * fz) * im,  # eq. 2.5: m v' = -m g e3 + R_world_base f
             (r10 * fx + r11 * fy + r12 * fz) * im,
             (r20 * fx + r21 * fy + r22 * fz) * im - self._g,
-            (tx - (jz - jy) * q * r) / jx,
+            (tx - (jz - jy) * q * r) / jx,  # eq. 2.7: J Omega' = -Omega x J Omega + tau
             (ty - (jx - jz) * p * r) / jy,
             (tz - (jy - jx) * p * q) / jz,
         ]

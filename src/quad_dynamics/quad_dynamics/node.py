@@ -3,21 +3,17 @@
 A short steady-clock timer advances the simulation in odometry periods (10 ms sim), at most
 ``max_periods_per_callback`` of them and ``wall_budget_s`` per callback, so /setpoint callbacks
 interleave, the node can share one executor with the rest of the system, and no burst exceeds
-a depth-10 subscriber queue. At every vision instant t_k it publishes the state at
-t_k and (lockstep) holds until a /setpoint stamped t_k arrives or ``lockstep_timeout_s``.
+a subscriber queue. When it may step, and when it holds or stops, is lockstep.Lockstep's call.
 """
 from __future__ import annotations
 
 import math
-import os
 import signal
 import sys
 import threading
 import time
 
 import rclpy
-import yaml
-from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
@@ -25,99 +21,66 @@ from rclpy.clock import Clock, ClockType
 from rclpy.duration import Duration
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import Range
 
 from corridor_world.scene import load_scene
-from quad_dynamics.params import NoiseParams, load_gains, load_vehicle
+from fisheye_camera import contract
+from fisheye_camera.mount import BASE_FRAME, WORLD_FRAME
+from fisheye_camera.ros import QOS, declare_from_yaml, set_stamp, stamp_ns
+from quad_dynamics.lockstep import STOP_MAX_SIM_TIME, Event, Lockstep, Phase, Schedule
+from quad_dynamics.model import body_velocity, quaternion
+from quad_dynamics.params import load_filter, load_gains, load_profile, load_vehicle
+from quad_dynamics.setpoints import setpoint_problem, yaw_of
 from quad_dynamics.sim import Crash, QuadrotorSim
+from quad_dynamics.state import EULER, HORIZONTAL, POSITION, POSITION_YAW, RATES, YAW
 
-QOS = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
-STATUS_NAME = "dynamics_node: simulator"
-YAW_ONLY_TOL = 1e-3
 ACK_TIMEOUT_S = 2.0
-
-
-def stamp_ns(stamp) -> int:
-    """builtin_interfaces/Time as integer nanoseconds."""
-    return stamp.sec * 1_000_000_000 + stamp.nanosec
-
-
-def fill_stamp(stamp, t_ns: int) -> None:
-    stamp.sec, stamp.nanosec = divmod(t_ns, 1_000_000_000)
-
-
-def setpoint_problem(msg: PoseStamped, position, max_distance: float, z_range) -> str | None:
-    """Why a /setpoint is unusable (None if it is fine)."""
-    if msg.header.frame_id != "world":
-        return f"frame_id '{msg.header.frame_id}' is not 'world'"
-    p, q = msg.pose.position, msg.pose.orientation
-    values = (p.x, p.y, p.z, q.x, q.y, q.z, q.w)
-    if not all(math.isfinite(v) for v in values):
-        return "non-finite value"
-    norm = math.sqrt(q.x**2 + q.y**2 + q.z**2 + q.w**2)
-    if abs(norm - 1.0) > 1e-3:
-        return f"orientation is not a unit quaternion (norm {norm:.4f})"
-    if abs(q.x) > YAW_ONLY_TOL or abs(q.y) > YAW_ONLY_TOL:
-        return "orientation is not yaw-only"
-    if not z_range[0] <= p.z <= z_range[1]:
-        return f"z {p.z:.2f} m outside [{z_range[0]}, {z_range[1]}] m"
-    dist = math.dist((p.x, p.y, p.z), position)
-    if dist > max_distance:
-        return f"{dist:.2f} m from the vehicle (max {max_distance} m)"
-    return None
+MISSION_COMPLETE = "mission complete"
 
 
 class DynamicsNode(Node):
-    """Maps parameters, topics and time onto quad_dynamics.sim.QuadrotorSim."""
+    """Maps parameters, topics and time onto QuadrotorSim and Lockstep."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__("dynamics_node", **kwargs)
-        path = os.path.join(get_package_share_directory("quad_dynamics"), "config", "dynamics_node.yaml")
-        with open(path) as f:
-            defaults = yaml.safe_load(f)["dynamics_node"]["ros__parameters"]
-        self.declare_parameters("", list(defaults.items()))
-        p = self.p = {name: self.get_parameter(name).value for name in defaults}
-        noise = NoiseParams(p["noise_position_m"], p["noise_attitude_rad"], p["noise_velocity_mps"],
-                            p["noise_rate_radps"])
+        p = self.p = declare_from_yaml(self, "quad_dynamics")
+        vehicle_file = p["vehicle_file"]
         self.sim = QuadrotorSim(
-            load_vehicle(p["vehicle_file"]), load_gains(p["gains"], p["vehicle_file"]),
-            dt_s=p["physics_dt_s"], noise=noise, seed=p["seed"], start=tuple(p["start_pose"]))
+            load_vehicle(vehicle_file), load_gains(p["gains"], vehicle_file), start=tuple(p["start_pose"]),
+            dt_s=p["physics_dt_s"], profile=load_profile(p["noise_profile"], vehicle_file),
+            filter_gains=load_filter(vehicle_file), seed=p["seed"])
         self.scene = load_scene(p["scene"])
-        self.odom_ns = round(1e9 / p["odom_rate_hz"])
-        self.vision_ns = round(p["vision_period_s"] * 1e9)
-        self.clock_ns = round(1e9 / p["clock_rate_hz"])
-        if self.odom_ns % self.sim.dt_ns or self.vision_ns % self.odom_ns or self.clock_ns % self.odom_ns:
+        self.odom_ns = contract.period_ns(1.0 / p["odom_rate_hz"])
+        self.clock_ns = contract.period_ns(1.0 / p["clock_rate_hz"])
+        vision_ns = contract.period_ns(p["vision_period_s"])
+        if self.odom_ns % self.sim.dt_ns or vision_ns % self.odom_ns or self.clock_ns % self.odom_ns:
             raise ValueError("odometry period must be a multiple of physics_dt_s; vision_period_s and the "
                              "clock period must be multiples of the odometry period")
+        self.vision_ns = vision_ns
         self.steps_per_odom = self.odom_ns // self.sim.dt_ns
-        self.counters = {"lockstep_waits": 0, "lockstep_timeouts": 0, "setpoints_accepted": 0,
-                         "setpoints_rejected": 0}
+        self.lockstep = Lockstep(Schedule(
+            vision_ns, p["lockstep"], p["lockstep_timeout_s"], p["startup_timeout_s"], p["startup_settle_s"],
+            p["real_time_factor"], contract.period_ns(p["max_sim_time_s"])), time.monotonic)
         self.crash: Crash | None = None
         self.periods_published = 0
-        self.finished = False
-        self.running = False
-        self.holding_ns: int | None = None
-        self._created = time.monotonic()
-        self._publisher_seen: float | None = None
-        self._wall0 = 0.0
-        self.clock_pub = self.create_publisher(ClockMsg, "/clock", QOS)
-        self.gt_pub = self.create_publisher(Odometry, "/ground_truth/odom", QOS)
-        self.odom_pub = self.create_publisher(Odometry, "/odom", QOS)
-        self.range_pub = self.create_publisher(Range, "/range/front", QOS)
-        self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", QOS)
-        self._messages(noise)
-        self.create_subscription(PoseStamped, "/setpoint", self.on_setpoint, QOS)
+        self.clock_pub = self.create_publisher(ClockMsg, contract.CLOCK, QOS)
+        self.gt_pub = self.create_publisher(Odometry, contract.GROUND_TRUTH, QOS)
+        self.odom_pub = self.create_publisher(Odometry, contract.ODOM, QOS)
+        self.range_pub = self.create_publisher(Range, contract.RANGE_FRONT, QOS)
+        self.diag_pub = self.create_publisher(DiagnosticArray, contract.DIAGNOSTICS, QOS)
+        self._messages()
+        self.create_subscription(PoseStamped, contract.SETPOINT, self.on_setpoint, QOS)
+        self.create_subscription(DiagnosticArray, contract.DIAGNOSTICS, self.on_diagnostics, QOS)
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.step_timer = self.create_timer(p["timer_period_s"], self.on_timer, clock=steady)
         # while holding, the step timer is off (no CPU taken from the renderer); this one times out
         self.hold_timer = self.create_timer(p["lockstep_timeout_s"], self.on_hold_timeout, clock=steady,
                                             autostart=False)
         self.get_logger().info(
-            f"gains '{p['gains']}', scene '{self.scene.name}', start {list(p['start_pose'])}, "
-            f"lockstep {p['lockstep']} (vision period {p['vision_period_s']} s)")
+            f"gains '{p['gains']}', noise profile '{p['noise_profile']}', scene '{self.scene.name}', start "
+            f"{list(p['start_pose'])}, lockstep {p['lockstep']} (vision period {p['vision_period_s']} s)")
 
     @property
     def crashed(self) -> bool:
@@ -125,153 +88,140 @@ class DynamicsNode(Node):
 
     @property
     def done(self) -> bool:
-        return self.crashed or self.finished
+        """The executable may exit: a crash, or max_sim_time_s (a stop after mission complete waits
+        for the supervisor's signal)."""
+        return self.crashed or self.lockstep.stop_reason == STOP_MAX_SIM_TIME
 
-    # --- /setpoint ------------------------------------------------------------------------------
+    @property
+    def counters(self) -> dict[str, int]:
+        return self.lockstep.counters
+
+    # --- inputs ---------------------------------------------------------------------------------
 
     def on_setpoint(self, msg: PoseStamped) -> None:
         t = stamp_ns(msg.header.stamp)
-        problem = setpoint_problem(msg, self.sim.state[:3], self.p["setpoint_max_distance_m"],
-                                   self.p["setpoint_z_range_m"])
+        p, q = msg.pose.position, msg.pose.orientation
+        position, orientation = (p.x, p.y, p.z), (q.x, q.y, q.z, q.w)
+        problem = setpoint_problem(msg.header.frame_id, position, orientation, self.sim.state[POSITION],
+                                   self.p["setpoint_max_distance_m"], self.p["setpoint_z_range_m"])
         if problem:
-            self.counters["setpoints_rejected"] += 1
             self.get_logger().warning(f"/setpoint stamped {t * 1e-9:.3f} s rejected: {problem}; keeping the last one")
         else:
-            q, pos = msg.pose.orientation, msg.pose.position
-            self.sim.set_setpoint(pos.x, pos.y, pos.z, 2.0 * math.atan2(q.z, q.w))
-            self.counters["setpoints_accepted"] += 1
-        if self.holding_ns is not None and t == self.holding_ns:
-            self.release_hold()
-
-    # --- stepping ----------------------------------------------------------------------------------
-
-    def on_timer(self) -> None:
-        if self.done:
-            return
-        now = time.monotonic()
-        if not self.running:
-            if self.startup_complete(now):
-                self.running = True
-                self._wall0 = now
-                self.publish_state()
-                if not self.check_crash():
-                    self.at_vision_instant()
-            return
-        deadline = now + self.p["wall_budget_s"]
-        for _ in range(self.p["max_periods_per_callback"]):
-            if time.monotonic() >= deadline:
-                return
-            if self.holding_ns is not None:
-                return
-            if not self.p["lockstep"] and self.sim.t_ns >= (time.monotonic() - self._wall0) * \
-                    self.p["real_time_factor"] * 1e9:
-                return
-            self.sim.step(self.steps_per_odom)
-            self.publish_state()
-            if self.check_crash():
-                return
-            if self.p["max_sim_time_s"] > 0.0 and self.sim.t_ns >= round(self.p["max_sim_time_s"] * 1e9):
-                self.finished = True
-                self.publish_diagnostics()
-                self.get_logger().info(f"max_sim_time_s reached at {self.sim.t_ns * 1e-9:.3f} s")
-                return
-            if self.sim.t_ns % self.vision_ns == 0:
-                self.at_vision_instant()
-
-    def startup_complete(self, now: float) -> bool:
-        """Before t_0: a /setpoint publisher (or the startup timeout), then the settle time."""
-        if self._publisher_seen is None:
-            if self.count_publishers("/setpoint") > 0:
-                self._publisher_seen = now
-            elif now - self._created > self.p["startup_timeout_s"]:
-                self.get_logger().warning(f"no /setpoint publisher after {self.p['startup_timeout_s']} s; starting")
-                self._publisher_seen = now - self.p["startup_settle_s"]
-            else:
-                return False
-        return now - self._publisher_seen >= self.p["startup_settle_s"]
-
-    def at_vision_instant(self) -> None:
-        self.publish_diagnostics()
-        if self.p["lockstep"]:
-            self.holding_ns = self.sim.t_ns
-            self.counters["lockstep_waits"] += 1
-            self.step_timer.cancel()
-            self.hold_timer.reset()
-
-    def release_hold(self) -> None:
-        self.holding_ns = None
-        self.hold_timer.cancel()
-        if not self.done:
+            self.sim.set_setpoint(*position, yaw_of(orientation))
+        if self.lockstep.on_setpoint(t, problem is None):
+            self.hold_timer.cancel()
             self.step_timer.reset()
 
-    def on_hold_timeout(self) -> None:
-        if self.holding_ns is None:
+    def on_diagnostics(self, msg: DiagnosticArray) -> None:
+        if any(s.name == contract.PLANNER_STATUS and s.message == MISSION_COMPLETE for s in msg.status):
+            if self.lockstep.on_mission_complete(stamp_ns(msg.header.stamp)):
+                self.stopped()
+
+    # --- stepping ---------------------------------------------------------------------------------
+
+    def on_timer(self) -> None:
+        ls = self.lockstep
+        if ls.phase is Phase.STARTING:
+            if ls.try_start(self.count_publishers(contract.SETPOINT) > 0):
+                if ls.startup_timed_out:
+                    self.get_logger().warning(f"no /setpoint publisher after {self.p['startup_timeout_s']} s; starting")
+                self.advance(0)
             return
-        self.counters["lockstep_timeouts"] += 1
+        deadline = time.monotonic() + self.p["wall_budget_s"]
+        for _ in range(self.p["max_periods_per_callback"]):
+            if time.monotonic() >= deadline or not ls.may_step(self.sim.t_ns):
+                return
+            self.advance(self.steps_per_odom)
+
+    def advance(self, steps: int) -> None:
+        """Step one odometry period (or none, at t_0), publish the state, act on the schedule."""
+        self.sim.step(steps)
+        self.publish_state()
+        if self.check_crash():
+            return
+        event = self.lockstep.reached(self.sim.t_ns)
+        if event is Event.STOP:
+            self.stopped()
+        elif event is Event.VISION_INSTANT:
+            self.publish_diagnostics()
+            if self.lockstep.phase is Phase.HOLDING:
+                self.step_timer.cancel()
+                self.hold_timer.reset()
+
+    def on_hold_timeout(self) -> None:
+        ls = self.lockstep
+        held = ls.hold_ns
+        if not ls.check_timeout():
+            return
         self.get_logger().warning(
-            f"lockstep: no /setpoint stamped {self.holding_ns * 1e-9:.3f} s after {self.p['lockstep_timeout_s']} s"
-            f" (timeout {self.counters['lockstep_timeouts']}); continuing with the last setpoint")
-        self.release_hold()
+            f"lockstep: no accepted /setpoint stamped {held * 1e-9:.3f} s after {self.p['lockstep_timeout_s']} s"
+            f" (timeout {ls.counters['lockstep_timeouts']}); continuing with the last setpoint")
+        self.hold_timer.cancel()
+        self.step_timer.reset()
+        self.publish_diagnostics()
+
+    def stopped(self) -> None:
+        self.step_timer.cancel()
+        self.hold_timer.cancel()
+        self.get_logger().info(f"stopped at {self.lockstep.stopped_at_ns * 1e-9:.3f} s: {self.lockstep.stop_reason}")
         self.publish_diagnostics()
 
     def check_crash(self) -> bool:
         sim = self.sim
         reason = sim.crash_reason(self.p["floor_contact_height_m"],
                                   self.scene.height - self.p["ceiling_contact_margin_m"])
-        if reason is None and self.scene.wall_clearance(sim.state[:2]) < self.p["collision_radius_m"]:
+        if reason is None and self.scene.wall_clearance(sim.state[HORIZONTAL]) < self.p["collision_radius_m"]:
             reason = "wall contact"
         if reason is None:
             return False
         self.crash = sim.crash(reason)
+        self.lockstep.crashed(sim.t_ns)
+        self.step_timer.cancel()
+        self.hold_timer.cancel()
         self.get_logger().error(f"CRASH: {self.crash.describe()}")
         self.publish_diagnostics()
         return True
 
     # --- publishing -----------------------------------------------------------------------------
 
-    def _messages(self, noise: NoiseParams) -> None:
+    def _messages(self) -> None:
         """The state messages, built once: each period only fills in what changes."""
         self.clock_msg = ClockMsg()
-        self.odom_msg = self._odometry_template([noise.position**2] * 3 + [noise.attitude**2] * 3,
-                                                [noise.velocity**2] * 3 + [noise.rate**2] * 3)
-        self.gt_msg = self._odometry_template([0.0] * 6, [0.0] * 6)
+        self.odom_msg, self.gt_msg = Odometry(), Odometry()
+        for msg in (self.odom_msg, self.gt_msg):
+            msg.header.frame_id, msg.child_frame_id = WORLD_FRAME, BASE_FRAME
         self.range_msg = Range(radiation_type=Range.INFRARED, field_of_view=float(self.p["range_fov_rad"]),
                                min_range=float(self.p["range_min_m"]), max_range=float(self.p["range_max_m"]))
-        self.range_msg.header.frame_id = "base_link"
-
-    @staticmethod
-    def _odometry_template(pose_var: list[float], twist_var: list[float]) -> Odometry:
-        msg = Odometry()
-        msg.header.frame_id, msg.child_frame_id = "world", "base_link"
-        for i in range(6):
-            msg.pose.covariance[7 * i] = pose_var[i]
-            msg.twist.covariance[7 * i] = twist_var[i]
-        return msg
+        self.range_msg.header.frame_id = BASE_FRAME
 
     def _fill_odometry(self, msg: Odometry, s) -> Odometry:
-        fill_stamp(msg.header.stamp, self.sim.t_ns)
+        set_stamp(msg.header.stamp, self.sim.t_ns)
         pose, twist = msg.pose.pose, msg.twist.twist
-        pose.position.x, pose.position.y, pose.position.z = s[0], s[1], s[2]
+        pose.position.x, pose.position.y, pose.position.z = s[POSITION]
         o = pose.orientation
-        o.x, o.y, o.z, o.w = QuadrotorSim.quaternion(s)
-        v = QuadrotorSim.body_velocity(s)
+        o.x, o.y, o.z, o.w = quaternion(*s[EULER])
+        v = body_velocity(s)
         twist.linear.x, twist.linear.y, twist.linear.z = float(v[0]), float(v[1]), float(v[2])
-        twist.angular.x, twist.angular.y, twist.angular.z = s[9], s[10], s[11]
+        twist.angular.x, twist.angular.y, twist.angular.z = s[RATES]
         return msg
 
     def publish_state(self) -> None:
-        """/clock (at its own rate and every vision instant), /odom, /range/front, then
-        /ground_truth/odom (the renderer's trigger) at the current sim time: what the vehicle
-        measures is out before the chain that ends in /setpoint starts."""
+        """/clock (at its own rate and every vision instant), /odom (the estimate, with its
+        variances), /range/front, then /ground_truth/odom (the renderer's trigger) at the current
+        sim time: what the vehicle measures is out before the chain that ends in /setpoint starts."""
         s, t_ns = self.sim.state, self.sim.t_ns
         self.periods_published += 1
         if t_ns % self.clock_ns == 0 or t_ns % self.vision_ns == 0:
-            fill_stamp(self.clock_msg.clock, t_ns)
+            set_stamp(self.clock_msg.clock, t_ns)
             self.clock_pub.publish(self.clock_msg)
-        self.odom_pub.publish(self._fill_odometry(self.odom_msg, self.sim.measured))
+        odom = self._fill_odometry(self.odom_msg, self.sim.measured)
+        pose_var, twist_var = self.sim.navigation.variances()
+        for i in range(6):
+            odom.pose.covariance[7 * i], odom.twist.covariance[7 * i] = pose_var[i], twist_var[i]
+        self.odom_pub.publish(odom)
         rng = self.range_msg
-        fill_stamp(rng.header.stamp, t_ns)
-        d = self.scene.range_along(s[:2], s[3]) if all(math.isfinite(a) for a in s[:4]) else math.inf
+        set_stamp(rng.header.stamp, t_ns)
+        d = self.scene.range_along(s[HORIZONTAL], s[YAW]) if all(map(math.isfinite, s[POSITION_YAW])) else math.inf
         rng.range = d if d <= rng.max_range else math.inf
         self.range_pub.publish(rng)
         self.gt_pub.publish(self._fill_odometry(self.gt_msg, s))
@@ -283,21 +233,26 @@ class DynamicsNode(Node):
                    for pub in (self.clock_pub, self.odom_pub, self.range_pub, self.gt_pub, self.diag_pub))
 
     def publish_diagnostics(self) -> None:
-        s = self.sim.state
-        st = DiagnosticStatus(name=STATUS_NAME, hardware_id="quad_dynamics")
+        s, ls = self.sim.state, self.lockstep
+        st = DiagnosticStatus(name=contract.SIMULATOR_STATUS, hardware_id="quad_dynamics")
         if self.crash:
             st.level, st.message = DiagnosticStatus.ERROR, f"crashed: {self.crash.describe()}"
-        elif self.counters["lockstep_timeouts"]:
-            st.level, st.message = DiagnosticStatus.WARN, f"{self.counters['lockstep_timeouts']} lockstep timeouts"
+        elif ls.counters["lockstep_timeouts"]:
+            st.level, st.message = DiagnosticStatus.WARN, f"{ls.counters['lockstep_timeouts']} lockstep timeouts"
+        elif ls.phase is Phase.STOPPED:
+            st.level, st.message = DiagnosticStatus.OK, f"stopped: {ls.stop_reason}"
         else:
             st.level, st.message = DiagnosticStatus.OK, "running"
-        values = {"sim_time_s": f"{self.sim.t_ns * 1e-9:.3f}", **{k: str(v) for k, v in self.counters.items()},
+        values = {"sim_time_s": f"{self.sim.t_ns * 1e-9:.3f}", **{k: str(v) for k, v in ls.counters.items()},
                   "crashed": str(self.crashed).lower(), "gains": self.p["gains"],
-                  "position": ", ".join(f"{a:.3f}" for a in s[:3]), "yaw": f"{s[3]:.4f}",
+                  "noise_profile": self.p["noise_profile"],
+                  "position": ", ".join(f"{a:.3f}" for a in s[POSITION]), "yaw": f"{s[YAW]:.4f}",
                   "peak_rotor_speed": f"{self.sim.peak_omega:.1f}"}
+        if ls.stopped_at_ns is not None:
+            values["stopped_at_s"] = f"{ls.stopped_at_ns * 1e-9:.3f}"
         st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
         msg = DiagnosticArray(status=[st])
-        fill_stamp(msg.header.stamp, self.sim.t_ns)
+        set_stamp(msg.header.stamp, self.sim.t_ns)
         self.diag_pub.publish(msg)
 
 

@@ -1,6 +1,8 @@
-"""Vehicle parameters (Corke's mdl_quadrotor, Annex A) and controller gain sets (Annex C).
+"""Vehicle parameters (Corke's mdl_quadrotor, Annex A), controller gain sets (Annex C) and the
+navigation profiles (sensor errors and filter gains).
 
-Plain dataclasses loadable from YAML (config/quadrotor.yaml). SI units.
+Every value lives only in config/quadrotor.yaml (installed to the package's share directory):
+these dataclasses name and type the fields, the loaders read them. SI units.
 """
 from __future__ import annotations
 
@@ -10,37 +12,40 @@ from pathlib import Path
 
 import yaml
 
-CONFIG_DIR = Path(__file__).resolve().parent.parent / "config"
+from fisheye_camera.share import share_dir
+
+PACKAGE = "quad_dynamics"
+NODE_NAME = "dynamics_node"
 DEFAULT_VEHICLE_FILE = "quadrotor.yaml"
 
 
 @dataclass(frozen=True)
 class VehicleParams:
-    """mdl_quadrotor: airframe, rotors and saturation (units in config/quadrotor.yaml)."""
+    """mdl_quadrotor: airframe, rotors and saturation (meaning and units: config/quadrotor.yaml)."""
 
-    g: float = 9.81
-    rho: float = 1.184
-    M: float = 4.0
-    Jxx: float = 0.082
-    Jyy: float = 0.082
-    Jzz: float = 0.149
-    h: float = -0.007
-    d: float = 0.315
-    nb: int = 2
-    r: float = 0.165
-    c: float = 0.018
-    Ct: float = 0.0048
-    e: float = 0.0
-    Mb: float = 0.005
-    Mc: float = 0.010
-    ec: float = 0.004
-    theta_tip_deg: float = 6.8
-    theta_root_deg: float = 14.6
-    a: float = 5.5
-    omega_min: float = 5.0
-    omega_max: float = 1000.0
-    motor_time_constant: float = 0.0
-    flapping: bool = False
+    g: float
+    rho: float
+    M: float
+    Jxx: float
+    Jyy: float
+    Jzz: float
+    h: float
+    d: float
+    nb: int
+    r: float
+    c: float
+    Ct: float
+    e: float
+    Mb: float
+    Mc: float
+    ec: float
+    theta_tip_deg: float
+    theta_root_deg: float
+    a: float
+    omega_min: float
+    omega_max: float
+    motor_time_constant: float
+    flapping: bool
 
     @property
     def Cq(self) -> float:
@@ -105,32 +110,45 @@ class GainSet:
 
 
 @dataclass(frozen=True)
-class NoiseParams:
-    """Standard deviations of the Gaussian measurement noise (seed Fig. 4.3)."""
+class WhiteNoise:
+    """Profile model 'white': the true state plus Gaussian noise (the seed's Fig. 4.3), sigmas."""
 
-    position: float = 0.0   # m
-    attitude: float = 0.0   # rad (each Euler angle)
-    velocity: float = 0.0   # m/s
-    rate: float = 0.0       # rad/s (each body rate)
+    position_m: float
+    attitude_rad: float
+    velocity_mps: float
+    rate_radps: float
 
-    @property
-    def enabled(self) -> bool:
-        return any(s > 0.0 for s in (self.position, self.attitude, self.velocity, self.rate))
+
+@dataclass(frozen=True)
+class InertialSensors:
+    """Profile model 'inertial': IMU, optical-flow and rangefinder errors (units in the YAML)."""
+
+    gyro_noise_density: float
+    gyro_bias_walk: float
+    gyro_turn_on_bias: float
+    accel_noise_density: float
+    accel_turn_on_bias: float
+    flow_noise_density: float
+    flow_scale_error: float
+    flow_bias: float
+    range_noise_density: float
+
+
+@dataclass(frozen=True)
+class FilterGains:
+    """Gains of the navigation filter (navigation.py; units in the YAML)."""
+
+    attitude_kp: float
+    attitude_ki: float
+    velocity_bandwidth: float
+    height_bandwidth: float
 
 
 def resolve_config(path_or_name: str) -> Path:
-    """A bare file name resolves to the package's config dir; anything else is a path."""
+    """A bare file name resolves to the package's installed config dir; anything else is a path."""
     p = Path(path_or_name)
     if p.parent == Path(".") and not p.exists():
-        try:
-            from ament_index_python.packages import get_package_share_directory
-
-            share = Path(get_package_share_directory("quad_dynamics")) / "config" / p.name
-            if share.exists():
-                return share
-        except (ImportError, LookupError, OSError):
-            pass
-        return CONFIG_DIR / p.name
+        return share_dir(PACKAGE) / "config" / p.name
     return p
 
 
@@ -147,10 +165,21 @@ def _read(path_or_name: str) -> dict:
 
 def _build(cls, data: dict, where: str):
     names = {f.name for f in fields(cls)}
-    unknown = set(data) - names
-    if unknown:
-        raise ValueError(f"{where}: unknown keys {sorted(unknown)}")
+    if set(data) != names:
+        raise ValueError(f"{where}: unknown keys {sorted(set(data) - names)}, missing {sorted(names - set(data))}")
     return cls(**data)
+
+
+def _section(path_or_name: str, section: str, name: str) -> dict:
+    sets = _read(path_or_name).get(section, {})
+    if name not in sets:
+        raise ValueError(f"{path_or_name}: no {section} entry {name!r} (have {sorted(sets)})")
+    return dict(sets[name])
+
+
+def node_defaults() -> dict:
+    """dynamics_node's parameter defaults (config/dynamics_node.yaml), for the core's CLIs."""
+    return _read(f"{NODE_NAME}.yaml")[NODE_NAME]["ros__parameters"]
 
 
 def load_vehicle(path_or_name: str = DEFAULT_VEHICLE_FILE) -> VehicleParams:
@@ -160,7 +189,19 @@ def load_vehicle(path_or_name: str = DEFAULT_VEHICLE_FILE) -> VehicleParams:
 
 def load_gains(name: str, path_or_name: str = DEFAULT_VEHICLE_FILE) -> GainSet:
     """GainSet ``name`` ('original' or 'improved') from the ``gains`` section of a YAML file."""
-    sets = _read(path_or_name).get("gains", {})
-    if name not in sets:
-        raise ValueError(f"{path_or_name}: no gain set {name!r} (have {sorted(sets)})")
-    return _build(GainSet, sets[name], f"{path_or_name}: gains.{name}")
+    return _build(GainSet, _section(path_or_name, "gains", name), f"{path_or_name}: gains.{name}")
+
+
+def load_profile(name: str, path_or_name: str = DEFAULT_VEHICLE_FILE) -> WhiteNoise | InertialSensors:
+    """Noise profile ``name`` ('ideal', 'mems', 'degraded') from ``noise_profiles``."""
+    data = _section(path_or_name, "noise_profiles", name)
+    model = data.pop("model", None)
+    classes = {"white": WhiteNoise, "inertial": InertialSensors}
+    if model not in classes:
+        raise ValueError(f"{path_or_name}: noise_profiles.{name}.model must be one of {sorted(classes)}")
+    return _build(classes[model], data, f"{path_or_name}: noise_profiles.{name}")
+
+
+def load_filter(path_or_name: str = DEFAULT_VEHICLE_FILE) -> FilterGains:
+    """FilterGains from the ``navigation_filter`` section of a YAML file."""
+    return _build(FilterGains, _read(path_or_name).get("navigation_filter", {}), f"{path_or_name}: navigation_filter")

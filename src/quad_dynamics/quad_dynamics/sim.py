@@ -1,7 +1,9 @@
-"""The simulated vehicle: model + controller + measurement noise + motors, stepped at a fixed dt.
+"""The simulated vehicle: model + navigation estimate + controller + motors, stepped at a fixed dt.
 
-Everything here is deterministic: integer-nanosecond time, fixed-step RK4, and a seeded
-numpy Generator for the measurement noise (seed Fig. 4.3) that the controller sees.
+Everything here is deterministic: integer-nanosecond time, fixed-step RK4, and one seeded
+numpy Generator for every sensor error. The controller flies on the estimate
+(navigation.py), never on the truth: the seed's control loop (Fig. 4.3) with its noise block
+replaced by the vehicle's own navigation when the profile is inertial.
 """
 from __future__ import annotations
 
@@ -11,10 +13,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from .control import CascadedPD
-from .model import N_STATE, ROTOR_SIGNS, Quadrotor, rotation_world_base
-from .params import GainSet, NoiseParams, VehicleParams
+from .imu import Sensors
+from .model import ROTOR_SIGNS, Quadrotor
+from .navigation import InertialNavigation, WhiteNoiseNavigation
+from .params import FilterGains, GainSet, InertialSensors, VehicleParams, WhiteNoise
+from .state import N_STATE, PITCH, ROLL, YAW, Z
 
-_NOISE_BLOCK = 1000  # noise samples drawn per numpy call
+EXACT = WhiteNoise(0.0, 0.0, 0.0, 0.0)
+"""The controller sees the true state (the seed's §5.1 step responses)."""
 
 
 @dataclass(frozen=True)
@@ -26,26 +32,27 @@ class Crash:
     state: tuple[float, ...]
 
     def describe(self) -> str:
-        s = self.state
+        x, y, z, yaw, pitch, roll, vx, vy, vz = self.state[:9]
         return (
-            f"{self.reason} at t={self.t_ns * 1e-9:.3f} s: position ({s[0]:.3f}, {s[1]:.3f}, {s[2]:.3f}) m, "
-            f"yaw/pitch/roll ({s[3]:.3f}, {s[4]:.3f}, {s[5]:.3f}) rad, "
-            f"velocity ({s[6]:.3f}, {s[7]:.3f}, {s[8]:.3f}) m/s"
+            f"{self.reason} at t={self.t_ns * 1e-9:.3f} s: position ({x:.3f}, {y:.3f}, {z:.3f}) m, "
+            f"yaw/pitch/roll ({yaw:.3f}, {pitch:.3f}, {roll:.3f}) rad, "
+            f"velocity ({vx:.3f}, {vy:.3f}, {vz:.3f}) m/s"
         )
 
 
 class QuadrotorSim:
-    """Corke's quadrotor under sl_quadrotor control, in ENU/FLU (see model.py for the state)."""
+    """Corke's quadrotor under sl_quadrotor control, in ENU/FLU (state.py names the state)."""
 
     def __init__(
         self,
         vehicle: VehicleParams,
         gains: GainSet,
         *,
-        dt_s: float = 0.001,
-        noise: NoiseParams = NoiseParams(),
+        start: tuple[float, float, float, float],
+        dt_s: float,
+        profile: WhiteNoise | InertialSensors = EXACT,
+        filter_gains: FilterGains | None = None,
         seed: int = 0,
-        start: tuple[float, float, float, float] = (1.0, 0.0, 1.5, 0.0),
     ):
         self.vehicle = vehicle
         self.model = Quadrotor(vehicle)
@@ -61,35 +68,35 @@ class QuadrotorSim:
         self.peak_omega = 0.0
         lag = vehicle.motor_time_constant
         self._lag_alpha = 1.0 - math.exp(-self.dt / lag) if lag > 0.0 else 1.0
-        self._sigma = [noise.position] * 3 + [noise.attitude] * 3 + [noise.velocity] * 3 + [noise.rate] * 3
-        self._noisy = noise.enabled
-        self._rng = np.random.default_rng(seed)
-        self._noise_block: list[list[float]] = []
-        self._noise_i = _NOISE_BLOCK
+        rng = np.random.default_rng(seed)
+        if isinstance(profile, InertialSensors):
+            if filter_gains is None:
+                raise ValueError("an inertial noise profile needs the navigation filter's gains")
+            self.navigation = InertialNavigation(Sensors(profile, self.dt, rng), filter_gains, self.specific_force,
+                                                 vehicle.g, self.dt, self.state)
+        else:
+            self.navigation = WhiteNoiseNavigation(profile, rng)
         self.measured: list[float] = list(self.state)
 
     def set_setpoint(self, x: float, y: float, z: float, yaw: float) -> None:
         """Position (world, m) and yaw (rad) target of the controller."""
         self.setpoint = (float(x), float(y), float(z), float(yaw))
 
-    def _measure(self) -> list[float]:
-        if not self._noisy:
-            return self.state
-        if self._noise_i >= _NOISE_BLOCK:
-            self._noise_block = (self._rng.standard_normal((_NOISE_BLOCK, N_STATE)) * self._sigma).tolist()
-            self._noise_i = 0
-        n = self._noise_block[self._noise_i]
-        self._noise_i += 1
-        return [a + b for a, b in zip(self.state, n)]
+    def specific_force(self, s, omega) -> tuple[float, float, float]:
+        """What an accelerometer measures in {B}: the rotor force over the mass (eq. 2.5 without gravity)."""
+        fx, fy, fz = self.model.rotor_wrench(s, omega)[:3]
+        im = 1.0 / self.vehicle.M
+        return fx * im, fy * im, fz * im
 
     def step(self, n: int = 1) -> None:
-        """Advance n physics steps: measure, control, motors, one RK4 step each."""
+        """Advance n physics steps: estimate, control, motors, one RK4 step each."""
         rk4, ctrl, sp, dt = self.model.rk4, self.controller.rotor_speeds, self.setpoint, self.dt
+        estimate = self.navigation.estimate
         alpha = self._lag_alpha
         s, omega, peak = self.state, self.omega, self.peak_omega
+        m = self.measured
         for _ in range(n):
-            self.state = s
-            m = self._measure()
+            m = estimate(s, omega)
             cmd = ctrl(m, sp)
             if alpha < 1.0:
                 cmd = tuple(w + alpha * (c - w) for w, c in zip(omega, cmd))
@@ -99,39 +106,19 @@ class QuadrotorSim:
         self.state, self.omega, self.peak_omega, self.measured = s, omega, peak, m
         self.t_ns += n * self.dt_ns
 
-    # --- outputs, REP-103 ---------------------------------------------------------------------
-
-    @staticmethod
-    def quaternion(s) -> tuple[float, float, float, float]:
-        """Orientation of base_link in world, (x, y, z, w), from the ZYX Euler angles of s."""
-        hy, hp, hr = 0.5 * s[3], 0.5 * s[4], 0.5 * s[5]
-        cy, sy = math.cos(hy), math.sin(hy)
-        cp, sp = math.cos(hp), math.sin(hp)
-        cr, sr = math.cos(hr), math.sin(hr)
-        return (
-            sr * cp * cy - cr * sp * sy,
-            cr * sp * cy + sr * cp * sy,
-            cr * cp * sy - sr * sp * cy,
-            cr * cp * cy + sr * sp * sy,
-        )
-
-    @staticmethod
-    def body_velocity(s) -> np.ndarray:
-        """Linear velocity in base_link (nav_msgs/Odometry twist frame)."""
-        return rotation_world_base(s[3], s[4], s[5]).T @ np.array(s[6:9])
-
     def crash_reason(self, floor_height: float, ceiling_height: float | None = None) -> str | None:
         """Non-wall crash checks on the true state: NaN/Inf, tilt beyond 90 deg, floor, ceiling."""
         s = self.state
         if not all(math.isfinite(a) for a in s):
             return "non-finite state"
-        if math.cos(s[4]) * math.cos(s[5]) <= 0.0:
+        if math.cos(s[PITCH]) * math.cos(s[ROLL]) <= 0.0:
             return "attitude beyond 90 deg"
-        if s[2] <= floor_height:
+        if s[Z] <= floor_height:
             return "floor contact"
-        if ceiling_height is not None and s[2] >= ceiling_height:
+        if ceiling_height is not None and s[Z] >= ceiling_height:
             return "ceiling contact"
         return None
 
     def crash(self, reason: str) -> Crash:
         return Crash(reason, self.t_ns, tuple(self.state))
+

@@ -13,13 +13,14 @@ import sys
 
 import numpy as np
 
-from .params import DEFAULT_VEHICLE_FILE, GainSet, VehicleParams, load_gains, load_vehicle
+from .params import DEFAULT_VEHICLE_FILE, GainSet, VehicleParams, load_gains, load_vehicle, node_defaults
 from .sim import QuadrotorSim
+from .state import X, Y, YAW, Z
 
 AXES = ("x", "y", "z", "yaw")
 GAIN_SETS = ("original", "improved")
 START = (1.0, 0.0, 1.5, 0.0)
-_STATE_INDEX = {"x": 0, "y": 1, "z": 2, "yaw": 3}
+_STATE_INDEX = {"x": X, "y": Y, "z": Z, "yaw": YAW}
 # Seed Table 5.1: overshoot % and response time s, original -> improved.
 SEED_TABLE = {
     "original": {"x": (0.0, 4.85), "y": (6.71, 3.6), "z": (18.36, 5.55), "yaw": (37.45, 14.5)},
@@ -30,7 +31,7 @@ SAMPLE_STEPS = 10  # record every 10 ms
 
 def simulate_step(vehicle: VehicleParams, gains: GainSet, axis: str, duration_s: float = 30.0):
     """Unit step on ``axis`` from hover; returns (t (s), response minus start, peak |omega|)."""
-    sim = QuadrotorSim(vehicle, gains, start=START)
+    sim = QuadrotorSim(vehicle, gains, start=START, dt_s=node_defaults()["physics_dt_s"])  # no noise
     target = list(START)
     target[_STATE_INDEX[axis]] += 1.0
     sim.set_setpoint(*target)

@@ -1,4 +1,5 @@
-"""dynamics_node in-process: lockstep, frames, /range/front, bad setpoints, crash, exit code."""
+"""dynamics_node in-process: lockstep, frames, /range/front, bad setpoints, the estimate on /odom,
+the stop after mission complete, crash, exit code."""
 import math
 import os
 import subprocess
@@ -18,7 +19,10 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import Range
 
-from quad_dynamics.node import QOS, DynamicsNode, stamp_ns
+from fisheye_camera import contract
+from fisheye_camera.ros import QOS, stamp_ns
+from quad_dynamics.node import DynamicsNode
+from quad_dynamics.state import POSITION, YAW, Z
 
 VISION_NS = 200_000_000  # 0.2 s vision period in these tests
 SUB_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
@@ -45,11 +49,13 @@ class FakePlanner(Node):
         self.withhold = set(withhold)  # instants (ns) not answered until release()
         self.pending: list[int] = []
         self.odom: list[Odometry] = []
+        self.estimates: list[Odometry] = []
         self.ranges: list[Range] = []
         self.clock_ns: list[int] = []
         self.diags: list[DiagnosticArray] = []
         self.pub = self.create_publisher(PoseStamped, "/setpoint", QOS)
         self.create_subscription(Odometry, "/ground_truth/odom", self.on_odom, SUB_QOS)
+        self.create_subscription(Odometry, "/odom", self.estimates.append, SUB_QOS)
         self.create_subscription(Range, "/range/front", self.ranges.append, SUB_QOS)
         self.create_subscription(ClockMsg, "/clock", lambda m: self.clock_ns.append(stamp_ns(m.clock)), SUB_QOS)
         self.create_subscription(DiagnosticArray, "/diagnostics", self.diags.append, SUB_QOS)
@@ -71,7 +77,7 @@ class FakePlanner(Node):
         self.pending.clear()
 
     def last_values(self) -> dict:
-        mine = [d for d in self.diags if d.status and d.status[0].name == "dynamics_node: simulator"]
+        mine = [d for d in self.diags if d.status and d.status[0].name == contract.SIMULATOR_STATUS]
         return {kv.key: kv.value for kv in mine[-1].status[0].values} if mine else {}
 
 
@@ -97,8 +103,7 @@ def ros():
 
 def dynamics(ctx, **overrides) -> DynamicsNode:
     params = dict(vision_period_s=VISION_NS * 1e-9, startup_settle_s=0.2, startup_timeout_s=5.0,
-                  lockstep_timeout_s=10.0, noise_position_m=0.0, noise_attitude_rad=0.0,
-                  noise_velocity_mps=0.0, noise_rate_radps=0.0)
+                  lockstep_timeout_s=10.0, noise_profile="ideal")
     params.update(overrides)
     return DynamicsNode(context=ctx, parameter_overrides=[Parameter(k, value=v) for k, v in params.items()])
 
@@ -136,7 +141,7 @@ def test_lockstep_holds_at_t_k_and_resumes(ros):
         ex.spin_once(timeout_sec=0.01)
     assert gt_time(planner) == 2 * VISION_NS
     assert max(planner.clock_ns) == 2 * VISION_NS
-    assert node.holding_ns == 2 * VISION_NS
+    assert node.lockstep.hold_ns == 2 * VISION_NS
     planner.release()
     assert spin_until(ex, lambda: gt_time(planner) >= 4 * VISION_NS)
     times = [stamp_ns(m.header.stamp) for m in planner.odom]
@@ -181,8 +186,8 @@ def test_hover_without_setpoints_holds_the_start_pose(ros):
     node = add(dynamics(ctx, lockstep=False, real_time_factor=20.0, startup_timeout_s=0.1,
                         startup_settle_s=0.0, start_pose=[3.0, 0.5, 1.2, 0.3]))
     assert spin_until(ex, lambda: node.sim.t_ns >= 3_000_000_000)
-    assert math.dist(node.sim.state[:3], (3.0, 0.5, 1.2)) < 1e-3
-    assert node.sim.state[3] == pytest.approx(0.3, abs=1e-3)
+    assert math.dist(node.sim.state[POSITION], (3.0, 0.5, 1.2)) < 0.03  # ideal: 5 mm position noise
+    assert node.sim.state[YAW] == pytest.approx(0.3, abs=0.01)
 
 
 def test_bad_setpoints_are_rejected_and_the_last_good_kept(ros):
@@ -217,7 +222,7 @@ def test_crash_on_floor_contact_is_reported(ros):
     node = add(dynamics(ctx, start_pose=[1.0, 0.0, 0.5, 0.0]))
     assert spin_until(ex, lambda: node.crashed, timeout=30.0)
     assert node.crash.reason == "floor contact"
-    assert node.sim.state[2] <= 0.1
+    assert node.sim.state[Z] <= 0.1
     assert spin_until(ex, lambda: planner.last_values().get("crashed") == "true")
     assert planner.diags[-1].status[0].level == DiagnosticStatus.ERROR
     t = node.sim.t_ns
@@ -250,15 +255,16 @@ def test_lockstep_run_with_noise_is_reproducible():
         rclpy.init(context=ctx)
         ex = SingleThreadedExecutor(context=ctx)
         planner = FakePlanner(ctx, target=(1.0, 0.3, 1.7, 0.2), advance=0.3)
-        node = dynamics(ctx, seed=4, noise_position_m=0.005, noise_attitude_rad=0.002,
-                        noise_velocity_mps=0.01, noise_rate_radps=0.005)
+        node = dynamics(ctx, seed=4, noise_profile="mems")
         for n in (planner, node):
             ex.add_node(n)
         try:
             assert spin_until(ex, lambda: gt_time(planner) >= 1_500_000_000)
             assert planner.odom[150].pose.pose.position.x > 2.0  # it followed the advancing target
+            assert spin_until(ex, lambda: len(planner.estimates) >= 151)
             return [(stamp_ns(m.header.stamp), m.pose.pose.position.x, m.pose.pose.position.y,
-                     m.pose.pose.position.z, m.pose.pose.orientation.z) for m in planner.odom[:151]]
+                     m.pose.pose.position.z, m.pose.pose.orientation.z, m.pose.covariance[35])
+                    for m in planner.odom[:151] + planner.estimates[:151]]
         finally:
             for n in (planner, node):
                 ex.remove_node(n)
@@ -267,4 +273,48 @@ def test_lockstep_run_with_noise_is_reproducible():
             rclpy.shutdown(context=ctx)
 
     a, b = run(), run()
-    assert len(a) == 151 and a == b
+    assert len(a) == 302 and a == b
+    truth, estimate = a[:151], a[151:]
+    assert [e[0] for e in estimate] == [t[0] for t in truth]
+    assert 0.0 < max(abs(e[1] - t[1]) for t, e in zip(truth, estimate)) < 0.1  # /odom is an estimate
+
+
+def test_a_rejected_setpoint_at_t_k_does_not_release_the_hold(ros):
+    ctx, ex, add = ros
+    planner = add(FakePlanner(ctx, withhold={2 * VISION_NS}))
+    node = add(dynamics(ctx))
+    assert spin_until(ex, lambda: node.lockstep.hold_ns == 2 * VISION_NS)
+    planner.pub.publish(setpoint_msg(2 * VISION_NS, 1.0, 0.0, 1.5, frame="map"))
+    planner.pub.publish(setpoint_msg(2 * VISION_NS, float("nan"), 0.0, 1.5))
+    assert spin_until(ex, lambda: node.counters["setpoints_rejected"] == 2)
+    t_hold = time.monotonic()
+    while time.monotonic() - t_hold < 0.5:
+        ex.spin_once(timeout_sec=0.01)
+    assert gt_time(planner) == 2 * VISION_NS and node.lockstep.hold_ns == 2 * VISION_NS
+    planner.release()
+    assert spin_until(ex, lambda: gt_time(planner) >= 3 * VISION_NS)
+    assert node.counters["lockstep_timeouts"] == 0 and node.counters["setpoints_rejected"] == 2
+
+
+def mission_status(t_ns: int, message: str) -> DiagnosticArray:
+    msg = DiagnosticArray(status=[DiagnosticStatus(name=contract.PLANNER_STATUS, message=message)])
+    msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(t_ns, 1_000_000_000)
+    return msg
+
+
+def test_after_mission_complete_it_stops_at_the_next_vision_instant(ros):
+    ctx, ex, add = ros
+    planner = add(FakePlanner(ctx, advance=0.2))
+    node = add(dynamics(ctx))
+    diag = planner.create_publisher(DiagnosticArray, contract.DIAGNOSTICS, QOS)
+    assert spin_until(ex, lambda: gt_time(planner) >= 2 * VISION_NS)
+    diag.publish(mission_status(2 * VISION_NS, "flying"))
+    diag.publish(mission_status(3 * VISION_NS, "mission complete"))
+    assert spin_until(ex, lambda: planner.last_values().get("stopped_at_s") == "0.800")
+    t_stop = time.monotonic()
+    while time.monotonic() - t_stop < 0.5:
+        ex.spin_once(timeout_sec=0.01)
+    assert gt_time(planner) == 4 * VISION_NS and node.sim.t_ns == 4 * VISION_NS
+    assert not node.done  # it waits for the supervisor's signal
+    assert planner.diags[-1].status[0].message == "stopped: mission complete"
+

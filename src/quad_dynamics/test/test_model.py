@@ -5,25 +5,35 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from quad_dynamics.model import ROTOR_SIGNS, Mixer, Quadrotor, inverse_wronskian, rotation_world_base
+from quad_dynamics.model import ROTOR_SIGNS, Mixer, Quadrotor, euler_rates, quaternion, rotation_world_base
 from quad_dynamics.params import load_gains, load_vehicle
+from quad_dynamics.sim import QuadrotorSim
+from quad_dynamics.state import EULER, N_STATE, P, Q, R, RATES, VX, VZ, Z
 
 V = load_vehicle()
 
 
-def test_mdl_quadrotor_derived_constants():
-    assert V.b == pytest.approx(0.0048 * 1.184 * math.pi * 0.165**4, rel=1e-12)
-    assert V.k == pytest.approx(V.Cq * 1.184 * math.pi * 0.165**5, rel=1e-12)
-    assert V.Cq == pytest.approx(0.0048 * math.sqrt(0.0024), rel=1e-12)
-    assert V.omega0 == pytest.approx(861.0, abs=0.5)
-    # thrust margin at 1000 rad/s, the bound on every response
-    assert 4 * V.b * 1000.0**2 / (V.M * V.g) == pytest.approx(1.349, abs=0.001)
+def test_hover_speed_is_an_equilibrium_and_the_thrust_margin_bounds_climb():
+    quad = Quadrotor(V)
+    hover = [0.0, 0.0, 1.5] + [0.0] * (N_STATE - 3)
+    d = quad.derivative(hover, quad.rotor_wrench(hover, tuple(sg * V.omega0 for sg in ROTOR_SIGNS)))
+    assert max(abs(v) for v in d) < 1e-12  # eq. C.4: omega0 holds the weight, spin torques cancel
+    assert V.omega0 == pytest.approx(861.0, abs=0.5)  # Corke's mdl_quadrotor hover speed
+    d = quad.derivative(hover, quad.rotor_wrench(hover, tuple(sg * V.omega_max for sg in ROTOR_SIGNS)))
+    assert d[VZ] / V.g == pytest.approx(0.349, abs=0.001)  # 1.35 M g at saturation: +0.35 g of climb
 
 
-def test_both_gain_sets_load():
-    assert load_gains("original").P_att == 400.0
-    assert load_gains("improved").P_z > 0
-    with pytest.raises(ValueError):
+@pytest.mark.parametrize("name", ["original", "improved"])
+def test_each_gain_set_brings_an_offset_vehicle_back_to_its_setpoint(name):
+    sim = QuadrotorSim(V, load_gains(name), start=(1.0, 0.0, 1.3, 0.0), dt_s=0.001)
+    sim.set_setpoint(1.0, 0.0, 1.5, 0.0)
+    sim.step(10000)
+    assert sim.state[Z] == pytest.approx(1.5, abs=2e-3)
+    assert abs(sim.state[VZ]) < 1e-2
+
+
+def test_unknown_gain_set_is_refused():
+    with pytest.raises(ValueError, match="nonexistent"):
         load_gains("nonexistent")
 
 
@@ -65,7 +75,7 @@ def test_flapping_vanishes_at_rest_and_tilts_thrust_in_forward_flight():
     rest = [0.0, 0.0, 1.5] + [0.0] * 9
     np.testing.assert_allclose(flap.rotor_wrench(rest, w), quad.rotor_wrench(rest, w), atol=1e-12)
     moving = list(rest)
-    moving[6] = 3.0  # 3 m/s forward
+    moving[VX] = 3.0  # 3 m/s forward
     fx, fy, fz, *_ = flap.rotor_wrench(moving, w)
     assert fx < -0.01 and abs(fx) < 0.05 * fz  # the discs tilt back, against the motion
 
@@ -80,11 +90,19 @@ def test_inverse_wronskian_matches_finite_differences_of_R():
     for _ in range(20):
         yaw, pitch, roll = rng.uniform(-1.2, 1.2, 3)
         omega = rng.uniform(-2, 2, 3)
-        ndot = inverse_wronskian(pitch, roll) @ omega  # (yaw', pitch', roll')
+        ndot = euler_rates(pitch, roll, *omega)  # (yaw', pitch', roll')
         R = rotation_world_base(yaw, pitch, roll)
         R2 = rotation_world_base(yaw + h * ndot[0], pitch + h * ndot[1], roll + h * ndot[2])
         R1 = rotation_world_base(yaw - h * ndot[0], pitch - h * ndot[1], roll - h * ndot[2])
         np.testing.assert_allclose((R2 - R1) / (2 * h), R @ _skew(omega), atol=1e-7)  # eq. B.1
+
+
+def test_quaternion_is_the_rotation_of_the_euler_angles():
+    from scipy.spatial.transform import Rotation
+
+    for yaw, pitch, roll in ((0.3, -0.2, 0.1), (2.5, 0.4, -1.0)):
+        np.testing.assert_allclose(Rotation.from_quat(quaternion(yaw, pitch, roll)).as_matrix(),
+                                   rotation_world_base(yaw, pitch, roll), atol=1e-12)
 
 
 def test_rotation_is_rep103_zyx():
@@ -101,10 +119,10 @@ def test_all_rotors_at_minimum_fall_at_g():
     for _ in range(1000):
         s = quad.rk4(s, 0.001, w)
     thrust_acc = 4 * V.b * V.omega_min**2 / V.M
-    assert s[8] == pytest.approx(-(V.g - thrust_acc), rel=1e-9)  # after 1 s
-    assert s[8] == pytest.approx(-V.g, rel=1e-3)
-    assert s[2] == pytest.approx(10.0 - 0.5 * (V.g - thrust_acc), rel=1e-9)
-    assert max(abs(a) for a in s[3:6] + s[9:12]) < 1e-12
+    assert s[VZ] == pytest.approx(-(V.g - thrust_acc), rel=1e-9)  # after 1 s
+    assert s[VZ] == pytest.approx(-V.g, rel=1e-3)
+    assert s[Z] == pytest.approx(10.0 - 0.5 * (V.g - thrust_acc), rel=1e-9)
+    assert max(abs(a) for a in s[EULER] + s[RATES]) < 1e-12
 
 
 def test_thrust_torques_rotate_the_body_the_right_way():
@@ -113,10 +131,10 @@ def test_thrust_torques_rotate_the_body_the_right_way():
     w0 = V.omega0
     # rotor 3 (back) faster than rotor 1 (front): nose goes down = positive pitch (FLU)
     d = quad.derivative(s, quad.rotor_wrench(s, (w0 - 10, -w0, w0 + 10, -w0)))
-    assert d[10] > 0 and abs(d[9]) < 1e-12 and abs(d[11]) < 1e-3 * d[10]
+    assert d[Q] > 0 and abs(d[P]) < 1e-12 and abs(d[R]) < 1e-3 * d[Q]
     # rotor 4 (right) faster than rotor 2 (left): right side up = negative roll
     d = quad.derivative(s, quad.rotor_wrench(s, (w0, -(w0 - 10), w0, -(w0 + 10))))
-    assert d[9] < 0
+    assert d[P] < 0
     # clockwise rotors 2, 4 faster: their drag turns the body counter-clockwise = positive yaw
     d = quad.derivative(s, quad.rotor_wrench(s, (w0 - 10, -(w0 + 10), w0 - 10, -(w0 + 10))))
-    assert d[11] > 0 and abs(d[9]) < 1e-12 and abs(d[10]) < 1e-12
+    assert d[R] > 0 and abs(d[P]) < 1e-12 and abs(d[Q]) < 1e-12

@@ -7,21 +7,27 @@ import numpy as np
 import pytest
 
 from quad_dynamics.model import ROTOR_SIGNS
-from quad_dynamics.params import NoiseParams, load_gains, load_vehicle
+from quad_dynamics.params import load_gains, load_profile, load_vehicle
 from quad_dynamics.sim import QuadrotorSim
+from quad_dynamics.state import PITCH, POSITION, ROLL, X, YAW, Z
 from quad_dynamics.step_response import SEED_TABLE, main, simulate_step, step_metrics
 
 V = load_vehicle()
-NOISE = NoiseParams(position=0.005, attitude=0.002, velocity=0.01, rate=0.005)
+IDEAL = load_profile("ideal")
+START = (1.0, 0.0, 1.5, 0.0)
+
+
+def make(gains="improved", start=START, **kwargs) -> QuadrotorSim:
+    return QuadrotorSim(V, load_gains(gains), start=start, dt_s=0.001, **kwargs)
 
 
 @pytest.mark.parametrize("gains", ["original", "improved"])
 def test_hover_holds_within_1mm_for_10s(gains):
-    sim = QuadrotorSim(V, load_gains(gains), start=(1.0, 0.0, 1.5, 0.0))
+    sim = make(gains)
     worst = 0.0
     for _ in range(100):
         sim.step(100)
-        worst = max(worst, math.dist(sim.state[:3], (1.0, 0.0, 1.5)))
+        worst = max(worst, math.dist(sim.state[POSITION], (1.0, 0.0, 1.5)))
     assert sim.t_ns == 10_000_000_000
     assert worst < 1e-3
     assert all(abs(abs(w) - V.omega0) < 0.005 * V.omega0 for w in sim.omega)
@@ -29,20 +35,20 @@ def test_hover_holds_within_1mm_for_10s(gains):
 
 
 def test_pure_yaw_turns_without_translating():
-    sim = QuadrotorSim(V, load_gains("improved"), start=(1.0, 0.0, 1.5, 0.0))
+    sim = make()
     sim.set_setpoint(1.0, 0.0, 1.5, 1.0)
     drift = 0.0
     for _ in range(80):
         sim.step(100)
-        drift = max(drift, math.dist(sim.state[:3], (1.0, 0.0, 1.5)))
-    assert sim.state[3] == pytest.approx(1.0, abs=0.01)  # positive yaw: turned left (CCW from above)
+        drift = max(drift, math.dist(sim.state[POSITION], (1.0, 0.0, 1.5)))
+    assert sim.state[YAW] == pytest.approx(1.0, abs=0.01)  # positive yaw: turned left (CCW from above)
     assert drift < 1e-3
-    assert max(abs(sim.state[4]), abs(sim.state[5])) < 1e-4
+    assert max(abs(sim.state[PITCH]), abs(sim.state[ROLL])) < 1e-4
 
 
 def test_x_setpoint_moves_along_plus_x_and_y_along_plus_y():
     for target, axis in (((2.0, 0.0, 1.5, 0.0), 0), ((1.0, 1.0, 1.5, 0.0), 1)):
-        sim = QuadrotorSim(V, load_gains("improved"))
+        sim = make()
         sim.set_setpoint(*target)
         sim.step(5000)
         assert sim.state[axis] == pytest.approx(target[axis], abs=0.01)
@@ -50,15 +56,15 @@ def test_x_setpoint_moves_along_plus_x_and_y_along_plus_y():
 
 
 def test_yawed_vehicle_still_tracks_world_setpoints():
-    sim = QuadrotorSim(V, load_gains("improved"), start=(1.0, 0.0, 1.5, math.pi / 2))
+    sim = make(start=(1.0, 0.0, 1.5, math.pi / 2))
     sim.set_setpoint(2.0, -0.5, 1.5, math.pi / 2)
     sim.step(6000)
-    np.testing.assert_allclose(sim.state[:3], [2.0, -0.5, 1.5], atol=0.01)
+    np.testing.assert_allclose(sim.state[POSITION], [2.0, -0.5, 1.5], atol=0.01)
 
 
 def test_same_seed_gives_identical_trajectory_and_another_seed_does_not():
     def run(seed):
-        sim = QuadrotorSim(V, load_gains("improved"), noise=NOISE, seed=seed)
+        sim = make(profile=IDEAL, seed=seed)
         sim.set_setpoint(3.0, 0.2, 1.7, 0.3)
         out = []
         for _ in range(20):
@@ -70,47 +76,47 @@ def test_same_seed_gives_identical_trajectory_and_another_seed_does_not():
     assert a == b
     assert a != c
     # the noise is there, and on the scale configured
-    sim = QuadrotorSim(V, load_gains("improved"), noise=NOISE, seed=1)
+    sim = make(profile=IDEAL, seed=1)
     err = []
     for _ in range(500):
         sim.step(1)
-        err.append(sim.measured[0] - sim.state[0])
+        err.append(sim.measured[X] - sim.state[X])
     assert 0.004 < np.std(err) < 0.006
 
 
 def test_noisy_hover_stays_close():
-    sim = QuadrotorSim(V, load_gains("improved"), noise=NOISE, seed=2)
+    sim = make(profile=IDEAL, seed=2)
     worst = 0.0
     for _ in range(50):
         sim.step(100)
-        worst = max(worst, math.dist(sim.state[:3], (1.0, 0.0, 1.5)))
+        worst = max(worst, math.dist(sim.state[POSITION], (1.0, 0.0, 1.5)))
     assert worst < 0.03
 
 
 def test_motor_lag_keeps_hover():
-    sim = QuadrotorSim(replace(V, motor_time_constant=0.02), load_gains("improved"))
+    sim = QuadrotorSim(replace(V, motor_time_constant=0.02), load_gains("improved"), start=START, dt_s=0.001)
     sim.set_setpoint(1.5, 0.0, 1.5, 0.0)
     sim.step(5000)
-    assert sim.state[0] == pytest.approx(1.5, abs=0.01)
+    assert sim.state[X] == pytest.approx(1.5, abs=0.01)
 
 
 def test_crash_on_floor_contact():
-    sim = QuadrotorSim(V, load_gains("improved"), start=(1.0, 0.0, 1.5, 0.0))
+    sim = make()
     sim.set_setpoint(1.0, 0.0, -5.0, 0.0)  # drive it into the floor
     reason = None
     while reason is None and sim.t_ns < 10_000_000_000:
         sim.step(10)
         reason = sim.crash_reason(floor_height=0.1, ceiling_height=3.0)
     assert reason == "floor contact"
-    assert sim.state[2] <= 0.1
+    assert sim.state[Z] <= 0.1
     assert "floor contact at t=" in sim.crash(reason).describe()
 
 
 def test_crash_on_tilt_and_nan():
-    sim = QuadrotorSim(V, load_gains("improved"))
-    sim.state[5] = 1.7
+    sim = make()
+    sim.state[ROLL] = 1.7
     assert sim.crash_reason(0.1) == "attitude beyond 90 deg"
-    sim.state[5] = float("nan")
+    sim.state[ROLL] = float("nan")
     assert sim.crash_reason(0.1) == "non-finite state"
 
 

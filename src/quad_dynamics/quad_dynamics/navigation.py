@@ -1,0 +1,166 @@
+"""What the vehicle believes its state is: the estimate the controller flies on and /odom carries.
+
+Two models, chosen by the noise profile (config/quadrotor.yaml, ``noise_profiles``):
+
+- ``WhiteNoiseNavigation`` ('ideal'): the true state plus white Gaussian noise, the seed's
+  noise block (Fig. 4.3). It knows heading and position almost exactly, for ever.
+- ``InertialNavigation`` ('mems', 'degraded'): a strapdown estimate from the sensors of imu.py.
+  Roll and pitch: Mahony's explicit complementary filter on SO(3) (Mahony, Hamel, Pflimlin,
+  "Nonlinear complementary filters on the special orthogonal group", IEEE TAC 53(5), 2008),
+  quaternion form with gyro-bias integral; the gravity direction corrects roll and pitch, the
+  seed's §6 remark on a real vehicle. Nothing corrects yaw: it is the integrated gyro, so it
+  drifts with the z gyro bias. Horizontal velocity: the flow velocity, rotated from {V} to the
+  world by the *estimated* yaw, blended with the accelerometer (first order, bandwidth
+  ``velocity_bandwidth``); position is its integral, so its error grows with the distance flown
+  and the yaw error. Height: the tilt-compensated rangefinder blended with the vertical
+  acceleration (second order, critically damped, bandwidth ``height_bandwidth``).
+
+Both report their own variances in ROS order, ``pose``: x, y, z, roll, pitch, yaw (world);
+``twist``: vx, vy, vz (base_link), p, q, r. The inertial formulas (docs/INTERFACES.md,
+"Odometry estimate and covariance"), with sigma_* the profile's values and t the time flown:
+yaw  sigma_b0^2 t^2 + sigma_g^2 t + sigma_bw^2 t^3 / 3 (turn-on bias, angle and rate random walk);
+x, y  sigma_f^2 t + (sigma_fb t)^2 + (sigma_s d)^2 + (sum sigma_yaw |v| dt)^2 (d: distance flown);
+roll, pitch, z and the twist: the filters' steady-state variances.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .params import FilterGains, InertialSensors, WhiteNoise
+from .imu import ScaledNormals, Sensors
+from .model import quaternion
+from .state import P, PITCH, POSITION, Q, R, ROLL, YAW
+
+
+class WhiteNoiseNavigation:
+    """The true state plus seeded white Gaussian noise (profile 'ideal'; all zero: the truth)."""
+
+    def __init__(self, noise: WhiteNoise, rng: np.random.Generator):
+        n = noise
+        sigma = [n.position_m] * 3 + [n.attitude_rad] * 3 + [n.velocity_mps] * 3 + [n.rate_radps] * 3
+        self._noisy = any(v > 0.0 for v in sigma)
+        self._noise = ScaledNormals(rng, sigma)
+        var = [v * v for v in sigma]
+        self._pose_var = var[0:3] + var[3:6][::-1]  # the state's yaw, pitch, roll -> ROS roll, pitch, yaw
+        self._twist_var = var[6:12]
+
+    def estimate(self, s, omega) -> list[float]:
+        """The state seen by the controller for the true state s (the rotor speeds are unused)."""
+        if not self._noisy:
+            return s
+        return [a + b for a, b in zip(s, self._noise.next())]
+
+    def variances(self) -> tuple[list[float], list[float]]:
+        """(pose, twist) variances, ROS order (module docstring)."""
+        return list(self._pose_var), list(self._twist_var)
+
+
+class InertialNavigation:
+    """Mahony attitude filter + flow-aided velocity + rangefinder height (module docstring)."""
+
+    def __init__(self, sensors: Sensors, gains: FilterGains, specific_force, g: float, dt: float, start) -> None:
+        """``specific_force(s, omega)``: the true (fx, fy, fz) / M in {B}; ``start``: the initial
+        estimate (a state list, state.py)."""
+        self.sensors, self.k, self._force, self.g, self.dt = sensors, gains, specific_force, g, dt
+        x, y, z, w = quaternion(start[YAW], start[PITCH], start[ROLL])
+        self.q = (w, x, y, z)
+        self.bias = [0.0, 0.0, 0.0]
+        self.position = list(start[POSITION])
+        self.velocity = [0.0, 0.0, 0.0]
+        self.yaw = start[YAW]
+        self.t = 0.0
+        self.distance = 0.0
+        self._yaw_path = 0.0  # sum of sigma_yaw |v| dt: the yaw error's share of the position error
+        self.estimated = list(start)
+
+    def estimate(self, s, omega) -> list[float]:
+        """One sensor sample of the true state s and one filter step: the new estimate (state.py)."""
+        gyro, accel, flow, slant = self.sensors.sample(s, (s[P], s[Q], s[R]), self._force(s, omega))
+        w, x, y, z = self._attitude(gyro, accel)
+        r00, r01, r02 = 1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)
+        r10, r11, r12 = 2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)
+        r20, r21, r22 = 2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)
+        yaw = math.atan2(r10, r00)
+        self.yaw += (yaw - self.yaw + math.pi) % (2.0 * math.pi) - math.pi  # continuous, like the truth
+        pitch = math.asin(max(-1.0, min(1.0, -r20)))
+        roll = math.atan2(r21, r22)
+        ax, ay, az = accel
+        dt, k, v, p = self.dt, self.k, self.velocity, self.position
+        # flow from {V} to the world by the estimated heading, blended with R_hat f (first order)
+        h = math.hypot(r00, r10)
+        ch, sh = r00 / h, r10 / h
+        L = k.velocity_bandwidth
+        v[0] += ((r00 * ax + r01 * ay + r02 * az) + L * (ch * flow[0] - sh * flow[1] - v[0])) * dt
+        v[1] += ((r10 * ax + r11 * ay + r12 * az) + L * (sh * flow[0] + ch * flow[1] - v[1])) * dt
+        p[0] += v[0] * dt
+        p[1] += v[1] * dt
+        # tilt-compensated range, blended with the vertical acceleration (critically damped)
+        wn = k.height_bandwidth
+        e = slant * r22 - p[2]
+        p[2] += (v[2] + 2.0 * wn * e) * dt
+        v[2] += ((r20 * ax + r21 * ay + r22 * az) - self.g + wn * wn * e) * dt
+        self.t += dt
+        speed = math.hypot(v[0], v[1])
+        self.distance += speed * dt
+        self._yaw_path += math.sqrt(self.yaw_variance()) * speed * dt
+        b = self.bias
+        self.estimated = [p[0], p[1], p[2], self.yaw, pitch, roll, v[0], v[1], v[2],
+                          gyro[0] - b[0], gyro[1] - b[1], gyro[2] - b[2]]
+        return self.estimated
+
+    def _attitude(self, gyro, accel) -> tuple[float, float, float, float]:
+        """Mahony's filter: the error e = a_hat x v_hat between the measured and the estimated
+        gravity directions (v_hat = R_hat^T e3) corrects the gyro (kp) and its bias (ki)."""
+        w, x, y, z = self.q
+        ax, ay, az = accel
+        na = math.sqrt(ax * ax + ay * ay + az * az)
+        ex = ey = ez = 0.0
+        if na > 0.0:
+            vx, vy, vz = 2.0 * (x * z - w * y), 2.0 * (y * z + w * x), w * w - x * x - y * y + z * z
+            ax, ay, az = ax / na, ay / na, az / na
+            ex, ey, ez = ay * vz - az * vy, az * vx - ax * vz, ax * vy - ay * vx
+        k, b, dt = self.k, self.bias, self.dt
+        b[0] -= k.attitude_ki * ex * dt
+        b[1] -= k.attitude_ki * ey * dt
+        b[2] -= k.attitude_ki * ez * dt
+        cx = gyro[0] - b[0] + k.attitude_kp * ex
+        cy = gyro[1] - b[1] + k.attitude_kp * ey
+        cz = gyro[2] - b[2] + k.attitude_kp * ez
+        h = 0.5 * dt  # q' = q (x) (0, omega) / 2
+        w, x, y, z = (w - h * (x * cx + y * cy + z * cz), x + h * (w * cx + y * cz - z * cy),
+                      y + h * (w * cy + z * cx - x * cz), z + h * (w * cz + x * cy - y * cx))
+        n = 1.0 / math.sqrt(w * w + x * x + y * y + z * z)
+        self.q = (w * n, x * n, y * n, z * n)
+        return self.q
+
+    # --- the filter's own variances ------------------------------------------------------------
+
+    def yaw_variance(self) -> float:
+        """Turn-on bias, angle random walk and rate random walk integrated over the time flown."""
+        spec, t = self.sensors.spec, self.t
+        return (spec.gyro_turn_on_bias * t) ** 2 + spec.gyro_noise_density**2 * t + spec.gyro_bias_walk**2 * t**3 / 3.0
+
+    def tilt_variance(self) -> float:
+        """Steady state of the first-order attitude error e' = -kp e + gyro noise + kp accel noise / g,
+        plus the accelerometer bias read as a tilt."""
+        spec, kp, g = self.sensors.spec, self.k.attitude_kp, self.g
+        white = (spec.gyro_noise_density**2 + (kp * spec.accel_noise_density / g) ** 2) / (2.0 * kp)
+        return white + (spec.accel_turn_on_bias / g) ** 2
+
+    def variances(self) -> tuple[list[float], list[float]]:
+        """(pose, twist) variances, ROS order (module docstring)."""
+        spec, k, g, t = self.sensors.spec, self.k, self.g, self.t
+        tilt, yaw = self.tilt_variance(), self.yaw_variance()
+        xy = spec.flow_noise_density**2 * t + (spec.flow_bias * t) ** 2 + (spec.flow_scale_error * self.distance) ** 2 \
+            + self._yaw_path**2
+        wn, L = k.height_bandwidth, k.velocity_bandwidth
+        sr2, sa2 = spec.range_noise_density**2, spec.accel_noise_density**2
+        z = sr2 * 5.0 * wn / 4.0 + sa2 / (4.0 * wn**3)
+        speed2 = self.velocity[0] ** 2 + self.velocity[1] ** 2
+        v_xy = spec.flow_noise_density**2 * L / 2.0 + sa2 / (2.0 * L) + g * g * tilt / (L * L) \
+            + spec.flow_scale_error**2 * speed2 + spec.flow_bias**2
+        v_z = sr2 * wn**3 / 4.0 + sa2 / (4.0 * wn)
+        rate = spec.gyro_noise_density**2 / self.dt + spec.gyro_turn_on_bias**2 + spec.gyro_bias_walk**2 * t
+        return [xy, xy, z, tilt, tilt, yaw], [v_xy, v_xy, v_z, rate, rate, rate]
