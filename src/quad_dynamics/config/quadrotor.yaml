@@ -89,6 +89,6 @@ noise_profiles:
 # Gains of the inertial model's filters (quad_dynamics/navigation.py).
 navigation_filter:
   attitude_kp: 0.2               # Mahony proportional gain on the gravity-direction error, rad/s
-  attitude_ki: 0.01              # Mahony integral gain (gyro-bias estimate), rad/s^2
+  attitude_ki: 0.0               # Mahony integral gain (gyro-bias estimate), rad/s^2; 0: its slow mode (ki/kp) outlasts a mission
   velocity_bandwidth: 2.0        # flow / accelerometer blend of the horizontal velocity, rad/s
   height_bandwidth: 3.0          # rangefinder / accelerometer blend of the height (critically damped), rad/s

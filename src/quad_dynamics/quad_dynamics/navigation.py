@@ -19,7 +19,9 @@ Both report their own variances in ROS order, ``pose``: x, y, z, roll, pitch, ya
 ``twist``: vx, vy, vz (base_link), p, q, r. The inertial formulas (docs/INTERFACES.md,
 "Odometry estimate and covariance"), with sigma_* the profile's values and t the time flown:
 yaw  sigma_b0^2 t^2 + sigma_g^2 t + sigma_bw^2 t^3 / 3 (turn-on bias, angle and rate random walk);
-x, y  sigma_f^2 t + (sigma_fb t)^2 + (sigma_s d)^2 + (sum sigma_yaw |v| dt)^2 (d: distance flown);
+x, y  sigma_f^2 t + (sigma_fb^2 + (g sigma_gt / L)^2) t^2 + (sigma_s d)^2 + (sum sigma_yaw |v| dt)^2,
+      d the distance flown, sigma_gt the gyro bias's tilt (b / kp): a tilt error is an
+      acceleration error g sigma_gt, a velocity error g sigma_gt / L;
 roll, pitch, z and the twist: the filters' steady-state variances.
 """
 from __future__ import annotations
@@ -55,6 +57,17 @@ class WhiteNoiseNavigation:
     def variances(self) -> tuple[list[float], list[float]]:
         """(pose, twist) variances, ROS order (module docstring)."""
         return list(self._pose_var), list(self._twist_var)
+
+
+def settled_at_rest(start, sensors: Sensors, gains: FilterGains, g: float) -> list[float]:
+    """The estimate of a filter left long enough at rest, level, at the state ``start``: pitch and
+    roll where the accelerometer bias puts gravity, offset by the x/y gyro bias over kp (ki = 0)."""
+    ax, ay, az = sensors.accel_bias
+    bx, by, _ = sensors.gyro_bias
+    est = list(start)
+    est[PITCH] = start[PITCH] + math.atan2(-ax, math.hypot(ay, g + az)) + by / gains.attitude_kp
+    est[ROLL] = start[ROLL] + math.atan2(ay, g + az) + bx / gains.attitude_kp
+    return est
 
 
 class InertialNavigation:
@@ -142,20 +155,26 @@ class InertialNavigation:
         spec, t = self.sensors.spec, self.t
         return (spec.gyro_turn_on_bias * t) ** 2 + spec.gyro_noise_density**2 * t + spec.gyro_bias_walk**2 * t**3 / 3.0
 
+    def gyro_tilt_variance(self) -> float:
+        """The x/y gyro bias held off by kp: a tilt error b / kp (an upper bound when ki > 0)."""
+        spec = self.sensors.spec
+        return (spec.gyro_turn_on_bias**2 + spec.gyro_bias_walk**2 * self.t) / self.k.attitude_kp**2
+
     def tilt_variance(self) -> float:
         """Steady state of the first-order attitude error e' = -kp e + gyro noise + kp accel noise / g,
-        plus the accelerometer bias read as a tilt."""
+        plus the accelerometer bias read as a tilt and the gyro bias's tilt."""
         spec, kp, g = self.sensors.spec, self.k.attitude_kp, self.g
         white = (spec.gyro_noise_density**2 + (kp * spec.accel_noise_density / g) ** 2) / (2.0 * kp)
-        return white + (spec.accel_turn_on_bias / g) ** 2
+        return white + (spec.accel_turn_on_bias / g) ** 2 + self.gyro_tilt_variance()
 
     def variances(self) -> tuple[list[float], list[float]]:
         """(pose, twist) variances, ROS order (module docstring)."""
         spec, k, g, t = self.sensors.spec, self.k, self.g, self.t
         tilt, yaw = self.tilt_variance(), self.yaw_variance()
-        xy = spec.flow_noise_density**2 * t + (spec.flow_bias * t) ** 2 + (spec.flow_scale_error * self.distance) ** 2 \
-            + self._yaw_path**2
         wn, L = k.height_bandwidth, k.velocity_bandwidth
+        drift = spec.flow_bias**2 + g * g * self.gyro_tilt_variance() / (L * L)  # velocity biases, (m/s)^2
+        xy = spec.flow_noise_density**2 * t + drift * t * t + (spec.flow_scale_error * self.distance) ** 2 \
+            + self._yaw_path**2
         sr2, sa2 = spec.range_noise_density**2, spec.accel_noise_density**2
         z = sr2 * 5.0 * wn / 4.0 + sa2 / (4.0 * wn**3)
         speed2 = self.velocity[0] ** 2 + self.velocity[1] ** 2

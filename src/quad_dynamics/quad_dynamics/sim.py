@@ -15,7 +15,7 @@ import numpy as np
 from .control import CascadedPD
 from .imu import Sensors
 from .model import ROTOR_SIGNS, Quadrotor
-from .navigation import InertialNavigation, WhiteNoiseNavigation
+from .navigation import InertialNavigation, WhiteNoiseNavigation, settled_at_rest
 from .params import FilterGains, GainSet, InertialSensors, VehicleParams, WhiteNoise
 from .state import N_STATE, PITCH, ROLL, YAW, Z
 
@@ -72,11 +72,13 @@ class QuadrotorSim:
         if isinstance(profile, InertialSensors):
             if filter_gains is None:
                 raise ValueError("an inertial noise profile needs the navigation filter's gains")
-            self.navigation = InertialNavigation(Sensors(profile, self.dt, rng), filter_gains, self.specific_force,
-                                                 vehicle.g, self.dt, self.state)
+            sensors = Sensors(profile, self.dt, rng)
+            self.navigation = InertialNavigation(sensors, filter_gains, self.specific_force, vehicle.g, self.dt,
+                                                 settled_at_rest(self.state, sensors, filter_gains, vehicle.g))
+            self.measured: list[float] = list(self.navigation.estimated)
         else:
             self.navigation = WhiteNoiseNavigation(profile, rng)
-        self.measured: list[float] = list(self.state)
+            self.measured = list(self.state)
 
     def set_setpoint(self, x: float, y: float, z: float, yaw: float) -> None:
         """Position (world, m) and yaw (rad) target of the controller."""
