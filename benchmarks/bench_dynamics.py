@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
-"""Physics+control steps per second of quad_dynamics at the default step, on one core.
+"""Physics+navigation+control steps per second of quad_dynamics at the default step, on one core.
 
-One step = noisy measurement, cascaded PD control, mixer, one RK4 step of the rigid body
-(the work dynamics_node does per physics_dt), with the node's default configuration.
-Best of --repeats runs of --steps steps each. Last line: ``steps_per_second N``.
+One step = sensor sample and navigation filter update (or the white noise of 'ideal'),
+cascaded PD control, mixer, one RK4 step of the rigid body (the work dynamics_node does per
+physics_dt), with the node's default configuration (noise profile: --profile, default the
+node's). Best of --repeats runs of --steps steps each. Last line: ``steps_per_second N``.
 
-    python benchmarks/bench_dynamics.py [--steps 20000] [--repeats 3]
+    python benchmarks/bench_dynamics.py [--steps 20000] [--repeats 3] [--profile mems]
 """
 from __future__ import annotations
 
@@ -14,12 +15,10 @@ import sys
 import time
 from pathlib import Path
 
-import yaml
-
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src" / "quad_dynamics"))
 
-from quad_dynamics.params import NoiseParams, load_gains, load_vehicle  # noqa: E402
+from quad_dynamics.params import load_filter, load_gains, load_profile, load_vehicle, node_defaults  # noqa: E402
 from quad_dynamics.sim import QuadrotorSim  # noqa: E402
 
 
@@ -27,22 +26,23 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=20000)
     ap.add_argument("--repeats", type=int, default=3)
+    p = node_defaults()
+    ap.add_argument("--profile", default=p["noise_profile"], help="noise profile (default: the node's)")
     args = ap.parse_args()
-    cfg = yaml.safe_load((ROOT / "src/quad_dynamics/config/dynamics_node.yaml").read_text())
-    p = cfg["dynamics_node"]["ros__parameters"]
     vehicle = load_vehicle(p["vehicle_file"])
     gains = load_gains(p["gains"], p["vehicle_file"])
-    noise = NoiseParams(p["noise_position_m"], p["noise_attitude_rad"], p["noise_velocity_mps"], p["noise_rate_radps"])
+    profile, filter_gains = load_profile(args.profile, p["vehicle_file"]), load_filter(p["vehicle_file"])
     best = float("inf")
     for i in range(args.repeats):
-        sim = QuadrotorSim(vehicle, gains, dt_s=p["physics_dt_s"], noise=noise, seed=i, start=tuple(p["start_pose"]))
+        sim = QuadrotorSim(vehicle, gains, start=tuple(p["start_pose"]), dt_s=p["physics_dt_s"], profile=profile,
+                           filter_gains=filter_gains, seed=i)
         sim.set_setpoint(5.0, 0.5, 1.8, 0.3)  # manoeuvring, not just hovering
         t0 = time.perf_counter()
         sim.step(args.steps)
         elapsed = time.perf_counter() - t0
         best = min(best, elapsed)
         print(f"run {i}: {args.steps / elapsed:.0f} steps/s")
-    print(f"dt {p['physics_dt_s']} s, gains {p['gains']}, noise on, flapping {vehicle.flapping}, "
+    print(f"dt {p['physics_dt_s']} s, gains {p['gains']}, noise profile {args.profile}, flapping {vehicle.flapping}, "
           f"real-time factor at 1 kHz: {args.steps / best * p['physics_dt_s']:.1f}x")
     print(f"steps_per_second {args.steps / best:.0f}")
     return 0

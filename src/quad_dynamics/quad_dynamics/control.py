@@ -13,7 +13,7 @@ import math
 
 from .model import Mixer, euler_rates
 from .params import GainSet, VehicleParams
-from .state import P, PITCH, Q, R, ROLL, VX, VY, VZ, X, Y, YAW, Z
+from .state import PITCH, ROLL, VX, VY, VZ, YAW, P, Q, R, X, Y, Z
 
 
 def wrap_angle(a: float) -> float:

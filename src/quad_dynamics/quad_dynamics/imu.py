@@ -22,7 +22,6 @@ from .params import InertialSensors
 from .state import PITCH, ROLL, VX, VY, YAW, Z
 
 
-
 class ScaledNormals:
     """Rows of independent zero-mean normals with the given sigmas, drawn a block at a time
     (one numpy call per ``BLOCK`` rows: the hot loop stays in plain floats)."""

@@ -16,7 +16,6 @@ import enum
 from collections.abc import Callable
 from dataclasses import dataclass
 
-
 STOP_MAX_SIM_TIME = "max_sim_time_s reached"
 STOP_MISSION_COMPLETE = "mission complete"
 STOP_CRASH = "crash"

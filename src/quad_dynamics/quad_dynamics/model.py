@@ -18,7 +18,7 @@ import math
 import numpy as np
 
 from .params import VehicleParams
-from .state import P, PITCH, Q, R, ROLL, VELOCITY, VX, VY, VZ, YAW
+from .state import PITCH, ROLL, VELOCITY, VX, VY, VZ, YAW, P, Q, R
 
 ROTOR_SIGNS = (1.0, -1.0, 1.0, -1.0)  # spin direction about +z_B: 1, 3 CCW; 2, 4 CW (eq. 2.11)
 

@@ -30,10 +30,10 @@ import math
 
 import numpy as np
 
-from .params import FilterGains, InertialSensors, WhiteNoise
 from .imu import ScaledNormals, Sensors
 from .model import quaternion
-from .state import P, PITCH, POSITION, Q, R, ROLL, YAW
+from .params import FilterGains, WhiteNoise
+from .state import PITCH, POSITION, ROLL, YAW, P, Q, R
 
 
 class WhiteNoiseNavigation:

@@ -11,7 +11,6 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 
 import yaml
-
 from fisheye_camera.share import share_dir
 
 PACKAGE = "quad_dynamics"

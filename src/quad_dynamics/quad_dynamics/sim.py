@@ -17,7 +17,7 @@ from .imu import Sensors
 from .model import ROTOR_SIGNS, Quadrotor
 from .navigation import InertialNavigation, WhiteNoiseNavigation, settled_at_rest
 from .params import FilterGains, GainSet, InertialSensors, VehicleParams, WhiteNoise
-from .state import N_STATE, PITCH, ROLL, YAW, Z
+from .state import N_STATE, PITCH, ROLL, Z
 
 EXACT = WhiteNoise(0.0, 0.0, 0.0, 0.0)
 """The controller sees the true state (the seed's §5.1 step responses)."""

@@ -15,7 +15,7 @@ import numpy as np
 
 from .params import DEFAULT_VEHICLE_FILE, GainSet, VehicleParams, load_gains, load_vehicle, node_defaults
 from .sim import QuadrotorSim
-from .state import X, Y, YAW, Z
+from .state import YAW, X, Y, Z
 
 AXES = ("x", "y", "z", "yaw")
 GAIN_SETS = ("original", "improved")
@@ -77,7 +77,8 @@ def run_experiment(vehicle_file: str = DEFAULT_VEHICLE_FILE, duration_s: float =
 def markdown_table(results: dict) -> str:
     """Our figures beside the seed's Table 5.1."""
     lines = [
-        "| axis | gains | overshoot % (seed) | rise 10-90 % s (seed response time) | settling 2 % s | peak rotor speed rad/s |",
+        "| axis | gains | overshoot % (seed) | rise 10-90 % s (seed response time) | settling 2 % s "
+        "| peak rotor speed rad/s |",
         "|---|---|---|---|---|---|",
     ]
     for axis in AXES:

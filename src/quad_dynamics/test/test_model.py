@@ -4,11 +4,10 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-
 from quad_dynamics.model import ROTOR_SIGNS, Mixer, Quadrotor, euler_rates, quaternion, rotation_world_base
 from quad_dynamics.params import load_gains, load_vehicle
 from quad_dynamics.sim import QuadrotorSim
-from quad_dynamics.state import EULER, N_STATE, P, Q, R, RATES, VX, VZ, Z
+from quad_dynamics.state import EULER, N_STATE, RATES, VX, VZ, P, Q, R, Z
 
 V = load_vehicle()
 

@@ -5,12 +5,11 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-
 from quad_dynamics.imu import Sensors
 from quad_dynamics.navigation import InertialNavigation, settled_at_rest
 from quad_dynamics.params import load_filter, load_gains, load_profile, load_vehicle
 from quad_dynamics.sim import QuadrotorSim
-from quad_dynamics.state import N_STATE, PITCH, ROLL, X, Y, YAW
+from quad_dynamics.state import N_STATE, PITCH, ROLL, YAW, X, Y
 
 V = load_vehicle()
 MEMS = load_profile("mems")

@@ -5,11 +5,10 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-
 from quad_dynamics.model import ROTOR_SIGNS
 from quad_dynamics.params import load_gains, load_profile, load_vehicle
 from quad_dynamics.sim import QuadrotorSim
-from quad_dynamics.state import PITCH, POSITION, ROLL, X, YAW, Z
+from quad_dynamics.state import PITCH, POSITION, ROLL, YAW, X, Z
 from quad_dynamics.step_response import SEED_TABLE, main, simulate_step, step_metrics
 
 V = load_vehicle()
