@@ -86,6 +86,8 @@ class InertialNavigation:
         self.t = 0.0
         self.distance = 0.0
         self._yaw_path = 0.0  # sum of sigma_yaw |v| dt: the yaw error's share of the position error
+        spec = sensors.spec
+        self._yaw_coefficients = (spec.gyro_noise_density**2, spec.gyro_turn_on_bias**2, spec.gyro_bias_walk**2 / 3.0)
         self.estimated = list(start)
 
     def estimate(self, s, omega) -> list[float]:
@@ -151,9 +153,10 @@ class InertialNavigation:
     # --- the filter's own variances ------------------------------------------------------------
 
     def yaw_variance(self) -> float:
-        """Turn-on bias, angle random walk and rate random walk integrated over the time flown."""
-        spec, t = self.sensors.spec, self.t
-        return (spec.gyro_turn_on_bias * t) ** 2 + spec.gyro_noise_density**2 * t + spec.gyro_bias_walk**2 * t**3 / 3.0
+        """Angle random walk, turn-on bias and rate random walk integrated over the time flown:
+        sigma_g^2 t + sigma_b0^2 t^2 + sigma_bw^2 t^3 / 3."""
+        c1, c2, c3, t = *self._yaw_coefficients, self.t
+        return t * (c1 + t * (c2 + t * c3))
 
     def gyro_tilt_variance(self) -> float:
         """The x/y gyro bias held off by kp: a tilt error b / kp (an upper bound when ki > 0)."""
