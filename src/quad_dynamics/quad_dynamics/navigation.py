@@ -7,7 +7,7 @@ Two models, chosen by the noise profile (config/quadrotor.yaml, ``noise_profiles
 - ``InertialNavigation`` ('mems', 'degraded'): a strapdown estimate from the sensors of imu.py.
   Roll and pitch: Mahony's explicit complementary filter on SO(3) (Mahony, Hamel, Pflimlin,
   "Nonlinear complementary filters on the special orthogonal group", IEEE TAC 53(5), 2008),
-  quaternion form with gyro-bias integral; the gravity direction corrects roll and pitch, the
+  quaternion form (its gyro-bias integral ki is 0 here, see the README); gravity corrects roll and pitch, the
   seed's §6 remark on a real vehicle. Nothing corrects yaw: it is the integrated gyro, so it
   drifts with the z gyro bias. Horizontal velocity: the flow velocity, rotated from {V} to the
   world by the *estimated* yaw, blended with the accelerometer (first order, bandwidth
@@ -20,8 +20,8 @@ Both report their own variances in ROS order, ``pose``: x, y, z, roll, pitch, ya
 "Odometry estimate and covariance"), with sigma_* the profile's values and t the time flown:
 yaw  sigma_b0^2 t^2 + sigma_g^2 t + sigma_bw^2 t^3 / 3 (turn-on bias, angle and rate random walk);
 x, y  sigma_f^2 t + (sigma_fb^2 + (g sigma_gt / L)^2) t^2 + (sigma_s d)^2 + (sum sigma_yaw |v| dt)^2,
-      d the distance flown, sigma_gt the gyro bias's tilt (b / kp): a tilt error is an
-      acceleration error g sigma_gt, a velocity error g sigma_gt / L;
+      d the distance flown, sigma_gt^2 = (sigma_b0^2 + sigma_bw^2 t) / kp^2 the gyro bias's tilt:
+      a tilt error is an acceleration error g sigma_gt, a velocity error g sigma_gt / L;
 roll, pitch, z and the twist: the filters' steady-state variances.
 """
 from __future__ import annotations
