@@ -88,7 +88,8 @@ noise_profiles:
 
 # Gains of the inertial model's filters (quad_dynamics/navigation.py).
 navigation_filter:
-  attitude_kp: 0.2               # Mahony proportional gain on the gravity-direction error, rad/s
-  attitude_ki: 0.0               # Mahony integral gain (gyro-bias estimate), rad/s^2; 0: its slow mode (ki/kp) outlasts a mission
+  attitude_kp: 0.05              # Mahony proportional gain on the gravity-direction error, rad/s
+  attitude_ki: 0.0               # Mahony integral gain (gyro-bias estimate), rad/s^2; 0: its slow mode outlasts a mission
+  velocity_aiding: 0.2           # tilt correction by the flow velocity's innovation, rad/s per m/s
   velocity_bandwidth: 2.0        # flow / accelerometer blend of the horizontal velocity, rad/s
   height_bandwidth: 3.0          # rangefinder / accelerometer blend of the height (critically damped), rad/s

@@ -7,8 +7,9 @@ Two models, chosen by the noise profile (config/quadrotor.yaml, ``noise_profiles
 - ``InertialNavigation`` ('mems', 'degraded'): a strapdown estimate from the sensors of imu.py.
   Roll and pitch: Mahony's explicit complementary filter on SO(3) (Mahony, Hamel, Pflimlin,
   "Nonlinear complementary filters on the special orthogonal group", IEEE TAC 53(5), 2008),
-  quaternion form (its gyro-bias integral ki is 0 here, see the README); gravity corrects roll and pitch, the
-  seed's §6 remark on a real vehicle. Nothing corrects yaw: it is the integrated gyro, so it
+  quaternion form (its gyro-bias integral ki is 0 here, see the README); gravity corrects roll
+  and pitch, the seed's §6 remark on a real vehicle, and so does the flow velocity's innovation
+  (velocity aiding). Nothing corrects yaw: it is the integrated gyro, so it
   drifts with the z gyro bias. Horizontal velocity: the flow velocity, rotated from {V} to the
   world by the *estimated* yaw, blended with the accelerometer (first order, bandwidth
   ``velocity_bandwidth``); position is its integral, so its error grows with the distance flown
@@ -20,8 +21,9 @@ Both report their own variances in ROS order, ``pose``: x, y, z, roll, pitch, ya
 "Odometry estimate and covariance"), with sigma_* the profile's values and t the time flown:
 yaw  sigma_b0^2 t^2 + sigma_g^2 t + sigma_bw^2 t^3 / 3 (turn-on bias, angle and rate random walk);
 x, y  sigma_f^2 t + (sigma_fb^2 + (g sigma_gt / L)^2) t^2 + (sigma_s d)^2 + (sum sigma_yaw |v| dt)^2,
-      d the distance flown, sigma_gt^2 = (sigma_b0^2 + sigma_bw^2 t) / kp^2 the gyro bias's tilt:
-      a tilt error is an acceleration error g sigma_gt, a velocity error g sigma_gt / L;
+      d the distance flown, sigma_gt^2 = (sigma_b0^2 + sigma_bw^2 t) / k^2 the gyro bias's tilt
+      (k = kp + kv g / L, ``tilt_gain``): a tilt error is an acceleration error g sigma_gt, a
+      velocity error g sigma_gt / L;
 roll, pitch, z and the twist: the filters' steady-state variances.
 """
 from __future__ import annotations
@@ -59,14 +61,30 @@ class WhiteNoiseNavigation:
         return list(self._pose_var), list(self._twist_var)
 
 
+def rotation_of(q) -> tuple[float, ...]:
+    """R_world_base of a unit quaternion (w, x, y, z), row-major as 9 floats."""
+    w, x, y, z = q
+    return (1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),
+            2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),
+            2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y))
+
+
+def tilt_gain(gains: FilterGains, g: float) -> float:
+    """The rate (1/s) at which a tilt error decays: gravity's kp plus the velocity aiding's
+    kv g / L (a tilt error d is an acceleration error g d, a flow innovation g d / L)."""
+    return gains.attitude_kp + gains.velocity_aiding * g / gains.velocity_bandwidth
+
+
 def settled_at_rest(start, sensors: Sensors, gains: FilterGains, g: float) -> list[float]:
     """The estimate of a filter left long enough at rest, level, at the state ``start``: pitch and
-    roll where the accelerometer bias puts gravity, offset by the x/y gyro bias over kp (ki = 0)."""
+    roll where the accelerometer bias puts gravity, offset by the x/y gyro bias over the tilt
+    gain (ki = 0)."""
     ax, ay, az = sensors.accel_bias
     bx, by, _ = sensors.gyro_bias
+    k = tilt_gain(gains, g)
     est = list(start)
-    est[PITCH] = start[PITCH] + math.atan2(-ax, math.hypot(ay, g + az)) + by / gains.attitude_kp
-    est[ROLL] = start[ROLL] + math.atan2(ay, g + az) + bx / gains.attitude_kp
+    est[PITCH] = start[PITCH] + math.atan2(-ax, math.hypot(ay, g + az)) + by / k
+    est[ROLL] = start[ROLL] + math.atan2(ay, g + az) + bx / k
     return est
 
 
@@ -79,6 +97,7 @@ class InertialNavigation:
         self.sensors, self.k, self._force, self.g, self.dt = sensors, gains, specific_force, g, dt
         x, y, z, w = quaternion(start[YAW], start[PITCH], start[ROLL])
         self.q = (w, x, y, z)
+        self._rows = rotation_of(self.q)
         self.bias = [0.0, 0.0, 0.0]
         self.position = list(start[POSITION])
         self.velocity = [0.0, 0.0, 0.0]
@@ -93,26 +112,23 @@ class InertialNavigation:
     def estimate(self, s, omega) -> list[float]:
         """One sensor sample of the true state s and one filter step: the new estimate (state.py)."""
         gyro, accel, flow, slant = self.sensors.sample(s, (s[P], s[Q], s[R]), self._force(s, omega))
-        w, x, y, z = self._attitude(gyro, accel)
-        r00, r01, r02 = 1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)
-        r10, r11, r12 = 2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)
-        r20, r21, r22 = 2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)
-        yaw = math.atan2(r10, r00)
-        self.yaw += (yaw - self.yaw + math.pi) % (2.0 * math.pi) - math.pi  # continuous, like the truth
-        pitch = math.asin(max(-1.0, min(1.0, -r20)))
-        roll = math.atan2(r21, r22)
-        ax, ay, az = accel
-        dt, k, v, p = self.dt, self.k, self.velocity, self.position
-        # flow from {V} to the world by the estimated heading, blended with R_hat f (first order)
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = self._rows
+        v, p, dt = self.velocity, self.position, self.dt
+        # flow from {V} to the world by the estimated heading; its innovation aids the tilt
         h = math.hypot(r00, r10)
         ch, sh = r00 / h, r10 / h
-        L = k.velocity_bandwidth
-        v[0] += ((r00 * ax + r01 * ay + r02 * az) + L * (ch * flow[0] - sh * flow[1] - v[0])) * dt
-        v[1] += ((r10 * ax + r11 * ay + r12 * az) + L * (sh * flow[0] + ch * flow[1] - v[1])) * dt
+        nu_x, nu_y = ch * flow[0] - sh * flow[1] - v[0], sh * flow[0] + ch * flow[1] - v[1]
+        self._attitude(gyro, accel, (r00 * -nu_y + r10 * nu_x, r01 * -nu_y + r11 * nu_x, r02 * -nu_y + r12 * nu_x))
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = self._rows
+        yaw = math.atan2(r10, r00)
+        self.yaw += (yaw - self.yaw + math.pi) % (2.0 * math.pi) - math.pi  # continuous, like the truth
+        ax, ay, az = accel
+        L = self.k.velocity_bandwidth  # velocity: R_hat f blended with the flow (first order)
+        v[0] += ((r00 * ax + r01 * ay + r02 * az) + L * nu_x) * dt
+        v[1] += ((r10 * ax + r11 * ay + r12 * az) + L * nu_y) * dt
         p[0] += v[0] * dt
         p[1] += v[1] * dt
-        # tilt-compensated range, blended with the vertical acceleration (critically damped)
-        wn = k.height_bandwidth
+        wn = self.k.height_bandwidth  # height: tilt-compensated range + vertical acceleration
         e = slant * r22 - p[2]
         p[2] += (v[2] + 2.0 * wn * e) * dt
         v[2] += ((r20 * ax + r21 * ay + r22 * az) - self.g + wn * wn * e) * dt
@@ -121,13 +137,16 @@ class InertialNavigation:
         self.distance += speed * dt
         self._yaw_path += math.sqrt(self.yaw_variance()) * speed * dt
         b = self.bias
-        self.estimated = [p[0], p[1], p[2], self.yaw, pitch, roll, v[0], v[1], v[2],
-                          gyro[0] - b[0], gyro[1] - b[1], gyro[2] - b[2]]
+        self.estimated = [p[0], p[1], p[2], self.yaw, math.asin(max(-1.0, min(1.0, -r20))), math.atan2(r21, r22),
+                          v[0], v[1], v[2], gyro[0] - b[0], gyro[1] - b[1], gyro[2] - b[2]]
         return self.estimated
 
-    def _attitude(self, gyro, accel) -> tuple[float, float, float, float]:
+    def _attitude(self, gyro, accel, aiding) -> None:
         """Mahony's filter: the error e = a_hat x v_hat between the measured and the estimated
-        gravity directions (v_hat = R_hat^T e3) corrects the gyro (kp) and its bias (ki)."""
+        gravity directions (v_hat = R_hat^T e3) corrects the gyro (kp) and its bias (ki). Velocity
+        aiding: the flow innovation nu (world) turns the tilt by kv (e3 x nu), given in {B}:
+        an accelerometer without rotor drag reads thrust only, and gravity alone would pull the
+        estimate level whenever the vehicle accelerates."""
         w, x, y, z = self.q
         ax, ay, az = accel
         na = math.sqrt(ax * ax + ay * ay + az * az)
@@ -140,15 +159,16 @@ class InertialNavigation:
         b[0] -= k.attitude_ki * ex * dt
         b[1] -= k.attitude_ki * ey * dt
         b[2] -= k.attitude_ki * ez * dt
-        cx = gyro[0] - b[0] + k.attitude_kp * ex
-        cy = gyro[1] - b[1] + k.attitude_kp * ey
-        cz = gyro[2] - b[2] + k.attitude_kp * ez
+        kv = k.velocity_aiding
+        cx = gyro[0] - b[0] + k.attitude_kp * ex + kv * aiding[0]
+        cy = gyro[1] - b[1] + k.attitude_kp * ey + kv * aiding[1]
+        cz = gyro[2] - b[2] + k.attitude_kp * ez + kv * aiding[2]
         h = 0.5 * dt  # q' = q (x) (0, omega) / 2
         w, x, y, z = (w - h * (x * cx + y * cy + z * cz), x + h * (w * cx + y * cz - z * cy),
                       y + h * (w * cy + z * cx - x * cz), z + h * (w * cz + x * cy - y * cx))
         n = 1.0 / math.sqrt(w * w + x * x + y * y + z * z)
         self.q = (w * n, x * n, y * n, z * n)
-        return self.q
+        self._rows = rotation_of(self.q)
 
     # --- the filter's own variances ------------------------------------------------------------
 
@@ -159,15 +179,17 @@ class InertialNavigation:
         return t * (c1 + t * (c2 + t * c3))
 
     def gyro_tilt_variance(self) -> float:
-        """The x/y gyro bias held off by kp: a tilt error b / kp (an upper bound when ki > 0)."""
+        """The x/y gyro bias held off by the tilt gain k: a tilt error b / k (an upper bound when
+        ki > 0)."""
         spec = self.sensors.spec
-        return (spec.gyro_turn_on_bias**2 + spec.gyro_bias_walk**2 * self.t) / self.k.attitude_kp**2
+        return (spec.gyro_turn_on_bias**2 + spec.gyro_bias_walk**2 * self.t) / tilt_gain(self.k, self.g) ** 2
 
     def tilt_variance(self) -> float:
-        """Steady state of the first-order attitude error e' = -kp e + gyro noise + kp accel noise / g,
-        plus the accelerometer bias read as a tilt and the gyro bias's tilt."""
-        spec, kp, g = self.sensors.spec, self.k.attitude_kp, self.g
-        white = (spec.gyro_noise_density**2 + (kp * spec.accel_noise_density / g) ** 2) / (2.0 * kp)
+        """Steady state of the first-order tilt error e' = -k e + gyro noise + kp accel noise / g
+        + kv flow noise, plus the accelerometer bias read as a tilt and the gyro bias's tilt."""
+        spec, kp, kv, g = self.sensors.spec, self.k.attitude_kp, self.k.velocity_aiding, self.g
+        white = (spec.gyro_noise_density**2 + (kp * spec.accel_noise_density / g) ** 2
+                 + (kv * spec.flow_noise_density) ** 2) / (2.0 * tilt_gain(self.k, g))
         return white + (spec.accel_turn_on_bias / g) ** 2 + self.gyro_tilt_variance()
 
     def variances(self) -> tuple[list[float], list[float]]:

@@ -139,6 +139,7 @@ class FilterGains:
 
     attitude_kp: float
     attitude_ki: float
+    velocity_aiding: float
     velocity_bandwidth: float
     height_bandwidth: float
 

@@ -6,7 +6,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 from quad_dynamics.imu import Sensors
-from quad_dynamics.navigation import InertialNavigation, settled_at_rest
+from quad_dynamics.navigation import InertialNavigation, settled_at_rest, tilt_gain
 from quad_dynamics.params import load_filter, load_gains, load_profile, load_vehicle
 from quad_dynamics.sim import QuadrotorSim
 from quad_dynamics.state import N_STATE, PITCH, ROLL, YAW, X, Y
@@ -37,14 +37,16 @@ def test_roll_and_pitch_converge_to_the_gravity_direction_from_a_wrong_start():
     wrong = list(REST)
     wrong[PITCH], wrong[ROLL] = 0.1, -0.1
     nav = at_rest(MEMS, seed=3, start=wrong)
-    early = run(nav, 5.0)
-    assert 0.02 < early[PITCH] < 0.05 and -0.05 < early[ROLL] < -0.02  # 0.1 e^(-kp t), kp 0.2 rad/s
-    est = run(nav, 25.0)
-    # the accelerometer bias reads as a tilt, the x/y gyro bias holds it off by b / kp
     settled = settled_at_rest(REST, nav.sensors, GAINS, V.g)
-    assert est[PITCH] == pytest.approx(settled[PITCH], abs=1e-3)
-    assert est[ROLL] == pytest.approx(settled[ROLL], abs=1e-3)
-    assert abs(est[PITCH]) < 3 * math.sqrt(nav.tilt_variance())
+    rate = tilt_gain(GAINS, V.g)
+    assert rate == pytest.approx(1.03, abs=0.01)  # kp 0.05 + kv g / L = 0.98 of velocity aiding, 1/s
+    early = run(nav, 1.0)
+    assert 0.02 < early[PITCH] - settled[PITCH] < 0.08 and -0.08 < early[ROLL] - settled[ROLL] < -0.02
+    est = run(nav, 29.0)
+    # there: the accelerometer bias reads as a tilt, the x/y gyro bias holds it off by b / k
+    sigma = math.sqrt(nav.tilt_variance())
+    assert sigma < 0.005
+    assert abs(est[PITCH] - settled[PITCH]) < 2 * sigma and abs(est[ROLL] - settled[ROLL]) < 2 * sigma
 
 
 def test_yaw_drifts_at_the_rate_of_the_z_gyro_bias():
