@@ -4,7 +4,8 @@
 One step = sensor sample and navigation filter update (or the white noise of 'ideal'),
 cascaded PD control, mixer, one RK4 step of the rigid body (the work dynamics_node does per
 physics_dt), with the node's default configuration (noise profile: --profile, default the
-node's). Best of --repeats runs of --steps steps each. Last line: ``steps_per_second N``.
+node's). Best of --repeats runs of --steps steps each, in wall time and in this process's CPU
+time (less sensitive to a shared machine's load). Last line: ``steps_per_second N`` (wall).
 
     python benchmarks/bench_dynamics.py [--steps 20000] [--repeats 3] [--profile mems]
 """
@@ -32,18 +33,19 @@ def main() -> int:
     vehicle = load_vehicle(p["vehicle_file"])
     gains = load_gains(p["gains"], p["vehicle_file"])
     profile, filter_gains = load_profile(args.profile, p["vehicle_file"]), load_filter(p["vehicle_file"])
-    best = float("inf")
+    best = best_cpu = float("inf")
     for i in range(args.repeats):
         sim = QuadrotorSim(vehicle, gains, start=tuple(p["start_pose"]), dt_s=p["physics_dt_s"], profile=profile,
                            filter_gains=filter_gains, seed=i)
         sim.set_setpoint(5.0, 0.5, 1.8, 0.3)  # manoeuvring, not just hovering
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         sim.step(args.steps)
-        elapsed = time.perf_counter() - t0
-        best = min(best, elapsed)
-        print(f"run {i}: {args.steps / elapsed:.0f} steps/s")
+        elapsed, cpu = time.perf_counter() - t0, time.process_time() - c0
+        best, best_cpu = min(best, elapsed), min(best_cpu, cpu)
+        print(f"run {i}: {args.steps / elapsed:.0f} steps/s wall, {args.steps / cpu:.0f} per CPU second")
     print(f"dt {p['physics_dt_s']} s, gains {p['gains']}, noise profile {args.profile}, flapping {vehicle.flapping}, "
           f"real-time factor at 1 kHz: {args.steps / best * p['physics_dt_s']:.1f}x")
+    print(f"cpu_steps_per_second {args.steps / best_cpu:.0f}")
     print(f"steps_per_second {args.steps / best:.0f}")
     return 0
 
