@@ -26,6 +26,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
+from corridor_bringup import domain_pool
 from corridor_bringup.run_report import write_report
 
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
@@ -123,7 +124,8 @@ def run_parameters(args: argparse.Namespace, bag: Path) -> dict[str, dict]:
     return values
 
 
-def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path, monitor: MonitorNode) -> list[Child]:
+def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path, monitor: MonitorNode,
+                domain: domain_pool.DomainLease) -> list[Child]:
     """Every node through run_node.sh; the simulator once the vision chain is up."""
     values = run_parameters(args, bag)
     children = []
@@ -136,7 +138,8 @@ def start_nodes(args: argparse.Namespace, bag: Path, log_dir: Path, monitor: Mon
         with log.open("w") as out:
             proc = subprocess.Popen(
                 [args.run_node, pkg, exe, "--ros-args", "--params-file", params_file(pkg, exe), *overrides],
-                stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, start_new_session=True)
+                stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, start_new_session=True,
+                env=domain.env(), pass_fds=(domain.fd,))  # the domain stays held while a node lives
         children.append(Child(exe, proc, log))
         print(f"[sim] started {exe} (pid {proc.pid}), log {log}", flush=True)
     return children
@@ -210,14 +213,19 @@ def run(args: argparse.Namespace) -> int:
     if bag.exists():
         print(f"error: {bag} exists already", file=sys.stderr)
         return EXIT_DIED
+    try:
+        domain = domain_pool.acquire(domain_pool.requested_domain())
+    except (domain_pool.DomainBusy, ValueError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return EXIT_DIED
     bag.parent.mkdir(parents=True, exist_ok=True)
     log_dir = Path(tempfile.mkdtemp(prefix="sim-logs-"))
     progress = Progress()
-    rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
+    rclpy.init(domain_id=domain.domain, signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
     monitor = MonitorNode(progress)
     print(f"[sim] scene {args.scene}, seed {args.seed}, {args.resolution}, vision every {args.vision_period} s, "
-          f"up to {args.duration} s of sim time; bag {bag}", flush=True)
-    children = start_nodes(args, bag, log_dir, monitor)
+          f"up to {args.duration} s of sim time; bag {bag}; ROS domain {domain.domain}", flush=True)
+    children = start_nodes(args, bag, log_dir, monitor, domain)
     interrupted = False
     signal.signal(signal.SIGTERM, _interrupt)
     tty = sys.stdout.isatty()
@@ -244,6 +252,7 @@ def run(args: argparse.Namespace) -> int:
     stop(children, monitor)
     monitor.destroy_node()
     rclpy.try_shutdown()
+    domain.release()
     target = bag / "logs" if bag.exists() else bag.with_name(bag.name + "-logs")
     shutil.move(str(log_dir), str(target))
     if not bag.exists():
@@ -253,7 +262,7 @@ def run(args: argparse.Namespace) -> int:
         c.name == "dynamics_node" and "CRASH" in (target / c.log.name).read_text() for c in died)
     dead = [c for c in died if not (crashed and c.name == "dynamics_node" and c.proc.returncode == EXIT_CRASH)]
     extra = dict(wall_time_s=wall_time, seed=args.seed, interrupted=interrupted,
-                 processes_died=[c.name for c in dead])
+                 processes_died=[c.name for c in dead], ros_domain_id=domain.domain)
     try:
         summary = write_report(bag, args.scene, crashed=crashed, **extra)
     except ValueError as e:

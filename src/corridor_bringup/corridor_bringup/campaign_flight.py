@@ -1,0 +1,102 @@
+"""One flight of a campaign, on an engine worker: the run supervisor (`python -m
+corridor_bringup.mission`, as scripts/sim.sh runs it) in a process of its own, with its own
+temporary directories and a ROS domain from the machine's pool; its outcome and console
+log are kept whatever happens (no ROS import here).
+
+Layout under the campaign folder: `flights/<flight>/` the run folder (bag, summary.json,
+logs/), `logs/<flight>.log` the supervisor's console, `records/<flight>.json` the outcome.
+"""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from corridor_bringup.campaign_spec import Flight
+
+OK, FAILED, TIMEOUT, DIED = "ok", "failed", "timeout", "died"
+"""Exit 0; another exit code; stopped at the spec's timeout_s; killed by a signal or its worker lost."""
+STOP_GRACE_S = 60.0
+"""After a timeout, wall seconds between the SIGTERM (the supervisor stops its nodes and
+writes the summary) and a SIGKILL."""
+COMPLETE_KEYS = ("mission_complete", "crashed", "sim_time_s", "processes_died", "interrupted")
+
+
+def run_process(cmd: list[str], env: dict[str, str], timeout_s: float, log: Path) -> tuple[str, int]:
+    """(status, exit code) of `cmd`, its output in `log`; SIGTERM at `timeout_s`, SIGKILL
+    `STOP_GRACE_S` later."""
+    with log.open("w") as out:
+        proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env)
+        try:
+            code = proc.wait(timeout_s)
+        except subprocess.TimeoutExpired:
+            proc.send_signal(signal.SIGTERM)
+            try:
+                proc.wait(STOP_GRACE_S)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+            out.write(f"\n[campaign] stopped after the flight's timeout of {timeout_s:g} s\n")
+            return TIMEOUT, proc.returncode
+    return (OK if code == 0 else DIED if code < 0 else FAILED), code
+
+
+def complete_summary(folder: Path) -> dict | None:
+    """The run's summary.json when the supervisor finished it (not interrupted), else None."""
+    try:
+        summary = json.loads((folder / "summary.json").read_text())
+    except (OSError, ValueError):
+        return None
+    if not isinstance(summary, dict) or any(k not in summary for k in COMPLETE_KEYS) or summary["interrupted"]:
+        return None
+    return summary
+
+
+def previous(out: Path, flight: Flight) -> dict | None:
+    """The record of an earlier, finished run of this flight (a resumed campaign skips it)."""
+    try:
+        record = json.loads((out / "records" / f"{flight.name}.json").read_text())
+    except (OSError, ValueError):
+        return None
+    return record if complete_summary(out / "flights" / flight.name) is not None else None
+
+
+def flight_env(tmp: Path) -> dict[str, str]:
+    """The environment of a flight: no ROS_DOMAIN_ID (the supervisor takes a free one from the
+    pool), temporary files and ROS logs in the flight's own folder."""
+    env = {k: v for k, v in os.environ.items() if k != "ROS_DOMAIN_ID"}
+    env.update(TMPDIR=str(tmp), ROS_LOG_DIR=str(tmp / "ros_log"))
+    return env
+
+
+def fly(flight: Flight, root: str, out: str, timeout_s: float) -> dict:
+    """Run one flight (on a worker); its record, also written to records/<flight>.json."""
+    root_p, out_p = Path(root), Path(out)
+    flights = out_p / "flights"
+    for d in ("flights", "logs", "records"):
+        (out_p / d).mkdir(parents=True, exist_ok=True)
+    for stale in (flights / flight.name, flights / f"{flight.name}-logs"):  # an unfinished earlier try
+        shutil.rmtree(stale, ignore_errors=True)
+    cmd = [sys.executable, "-m", "corridor_bringup.mission", "--run-node", str(root_p / "scripts" / "run_node.sh"),
+           *flight.mission_args(), "--out", str(flights), "--name", flight.name]
+    console = out_p / "logs" / f"{flight.name}.log"
+    tmp = Path(tempfile.mkdtemp(prefix=f"campaign-{flight.name}-"))
+    start = time.monotonic()
+    try:
+        status, code = run_process(cmd, flight_env(tmp), timeout_s, console)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    node_logs = next((p for p in (flights / flight.name / "logs", flights / f"{flight.name}-logs") if p.is_dir()),
+                     None)
+    record = {"flight": flight.name, "status": status, "exit_code": code,
+              "flight_wall_s": round(time.monotonic() - start, 3),
+              "console_log": str(console.relative_to(out_p)),
+              "node_logs": str(node_logs.relative_to(out_p)) if node_logs else None}
+    (out_p / "records" / f"{flight.name}.json").write_text(json.dumps(record, indent=2) + "\n")
+    return record
