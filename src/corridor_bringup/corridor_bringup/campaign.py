@@ -12,7 +12,7 @@ import logging
 import os
 import sys
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from itertools import islice
 from pathlib import Path
 
@@ -21,6 +21,7 @@ import yaml
 from distributed import Client, LocalCluster, as_completed
 from tqdm import tqdm
 
+from corridor_bringup import domain_pool
 from corridor_bringup.campaign_flight import DIED, OK, complete_summary, fly, previous
 from corridor_bringup.campaign_report import write_results
 from corridor_bringup.campaign_spec import Flight, Spec, load_spec
@@ -70,6 +71,21 @@ def run_flights(client: Client, flights: list[Flight], window: int, root: Path, 
             pending.add(submit(nxt))
 
 
+@contextmanager
+def caller_domain_reserved() -> Iterator[None]:
+    """Hold the caller's own ROS_DOMAIN_ID (when set and free) while the campaign runs, so
+    that the pool gives it to no flight (a held one is skipped by the pool anyway)."""
+    lease = None
+    with suppress(domain_pool.DomainBusy, ValueError):
+        if (requested := domain_pool.requested_domain()) is not None:
+            lease = domain_pool.acquire(requested)
+    try:
+        yield
+    finally:
+        if lease is not None:
+            lease.release()
+
+
 def fly_all(spec: Spec, out: Path, root: Path, address: str | None, workers: int | None) -> dict[str, dict]:
     """Every flight's record: the earlier run's for a finished flight, else a new run's."""
     flights = spec.flights()
@@ -80,7 +96,7 @@ def fly_all(spec: Spec, out: Path, root: Path, address: str | None, workers: int
                dynamic_ncols=True, mininterval=1.0 if sys.stderr.isatty() else 10.0)
     bar.set_postfix(done=len(records), failed=failed)
     if todo:
-        with engine(address, workers) as (client, window):
+        with caller_domain_reserved(), engine(address, workers) as (client, window):
             for flight, record in run_flights(client, todo, window, root, out, spec.timeout_s):
                 records[flight.name] = record
                 failed += record["status"] != OK

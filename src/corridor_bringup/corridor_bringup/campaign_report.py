@@ -68,11 +68,11 @@ def _fmt(v: object, spec: str = ".3f") -> str:
 def report_md(rows: list[dict]) -> str:
     """report.md: one table row per cell, then the flights that did not end with exit 0."""
     lines = ["# Campaign report", "",
-             f"{len(rows)} flights, {sum(map(succeeded, rows))} successful (exit 0, mission complete, no crash); "
-             "lateral deviation: each flight's largest; attitude error: each flight's median over its "
-             "accepted frames (the worst flight's p99 beside it).", "",
-             "| cell | flights | failed | success rate | lateral dev. median [m] | lateral dev. p95 [m] | "
-             "vision failure rate | attitude error median [deg] | attitude error p99, worst [deg] |",
+             (f"{len(rows)} flights, {sum(map(succeeded, rows))} successful (exit 0, mission complete, no crash); "
+              "lateral deviation: each flight's largest; attitude error: each flight's median over its "
+              "accepted frames (the worst flight's p99 beside it)."), "",
+             ("| cell | flights | failed | success rate | lateral dev. median [m] | lateral dev. p95 [m] | "
+              "vision failure rate | attitude error median [deg] | attitude error p99, worst [deg] |"),
              "|---|---|---|---|---|---|---|---|---|"]
     for cell, members in by_cell(rows).items():
         s = cell_stats(members)

@@ -14,7 +14,6 @@ from pathlib import Path
 
 import yaml
 from ament_index_python.packages import get_packages_with_prefixes
-
 from corridor_world.scene import load_scene, scene_path
 
 OPTIONS = {"resolution": "--resolution", "duration": "--duration", "vision_period": "--vision-period"}

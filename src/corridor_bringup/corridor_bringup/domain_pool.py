@@ -17,6 +17,7 @@ import socket
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Self
 
 LOCK_DIR = Path("/tmp/corridor_fisheye_domains")
 DOMAINS = range(1, 102)
@@ -45,7 +46,7 @@ class DomainLease:
             os.close(self.fd)
             self.fd = -1
 
-    def __enter__(self) -> DomainLease:
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, *exc: object) -> None:

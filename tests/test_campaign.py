@@ -1,0 +1,68 @@
+"""./scripts/campaign.sh end to end: a 2-flight campaign through Dask's local cluster at
+320x240 (160x120 gives the vision no accepted frame on test_turn), then the same spec
+resumed; and a flight whose engine fails is recorded while the others go on."""
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import pytest
+from corridor_bringup.campaign_flight import DIED, OK
+from corridor_bringup.campaign_spec import parse_spec
+from distributed import Client
+
+from corridor_bringup import campaign
+
+CAMPAIGN = str(Path(__file__).resolve().parents[1] / "scripts" / "campaign.sh")
+SPEC = "name: ci\nscenes: [test_turn]\nseeds: [0, 1]\nresolution: 320x240\nduration: 4\ntimeout_s: 240\n"
+
+
+def test_a_two_flight_campaign_on_the_local_cluster_then_resumed(tmp_path):
+    (tmp_path / "ci.yaml").write_text(SPEC)
+    out = tmp_path / "out"
+    cmd = [CAMPAIGN, str(tmp_path / "ci.yaml"), "--workers", "2", "--out", str(out)]
+    run = subprocess.run(cmd, check=False, capture_output=True, text=True, timeout=240)
+    assert run.returncode == 0, run.stdout + run.stderr
+    rows = json.loads((out / "campaign.json").read_text())
+    assert [(r["flight"], r["grid.seed"], r["grid.scene"], r["grid.resolution"], r["grid.duration"])
+            for r in rows] == [("test_turn_seed0", 0, "test_turn", "320x240", "4"),
+                               ("test_turn_seed1", 1, "test_turn", "320x240", "4")]
+    for r, seed in zip(rows, (0, 1)):
+        assert (r["status"], r["exit_code"], r["seed"], r["interrupted"]) == (OK, 0, seed, False)
+        assert r["sim_time_s"] == pytest.approx(4.0, abs=0.011)
+        assert r["vision_frames"] == 5 and r["recorded_counts"]["/fisheye/image_raw"] == 5
+        assert r["vision_rejected"] <= 1 and 2.0 < r["distance_flown_m"] < 6.0
+        assert (out / "flights" / r["flight"] / "summary.json").is_file()
+        assert (out / r["console_log"]).read_text().count("[sim] started") == 5
+    # the two flights overlapped: each its own domain, neither the caller's (held by the campaign)
+    domains = {r["ros_domain_id"] for r in rows}
+    assert len(domains) == 2 and int(os.environ["ROS_DOMAIN_ID"]) not in domains, domains
+    csv_lines = (out / "campaign.csv").read_text().splitlines()
+    assert len(csv_lines) == 3 and csv_lines[0].startswith("cell,grid.scene,grid.seed,grid.resolution,grid.duration")
+    assert "| test_turn | 2 | 0 | 0% |" in (out / "report.md").read_text()  # 4 s: no mission completes
+    for png in ("success_rate.png", "lateral_deviation.png", "attitude_error.png"):
+        assert (out / png).stat().st_size > 5000, png
+    assert '"flights": 2, "ok": 2, "failed": 0' in run.stdout
+
+    mcap = out / "flights" / "test_turn_seed0" / "test_turn_seed0.mcap"
+    before = mcap.stat().st_mtime_ns
+    again = subprocess.run(cmd, check=False, capture_output=True, text=True, timeout=120)
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert mcap.stat().st_mtime_ns == before  # not flown again
+    assert json.loads((out / "campaign.json").read_text()) == rows
+    assert "2/2" in again.stderr
+
+
+def test_a_flight_whose_worker_fails_is_recorded_and_the_others_go_on(tmp_path, monkeypatch):
+    spec = parse_spec({"scenes": ["test_turn"], "seeds": [0, 1, 2]}, "x", tmp_path)
+
+    def fly(flight, root, out, timeout_s):
+        if flight.seed == 1:
+            raise RuntimeError("worker lost")
+        return {"flight": flight.name, "status": OK, "exit_code": 0}
+
+    monkeypatch.setattr(campaign, "fly", fly)
+    with Client(processes=False, n_workers=1, threads_per_worker=1, dashboard_address=None) as client:
+        ended = dict(campaign.run_flights(client, spec.flights(), 1, tmp_path, tmp_path, 10.0))
+    assert [ended[f]["status"] for f in spec.flights()] == [OK, DIED, OK]
+    assert ended[spec.flights()[1]]["error"] == "RuntimeError: worker lost"
