@@ -69,9 +69,10 @@ def previous(out: Path, flight: Flight) -> dict | None:
 
 def flight_env(tmp: Path) -> dict[str, str]:
     """The environment of a flight: no ROS_DOMAIN_ID (the supervisor takes a free one from the
-    pool), temporary files and ROS logs in the flight's own folder."""
+    machine's pool), discovery on this machine only (the pool is per machine: a flight on
+    another worker may have the same domain), temporary files and ROS logs in its own folder."""
     env = {k: v for k, v in os.environ.items() if k != "ROS_DOMAIN_ID"}
-    env.update(TMPDIR=str(tmp), ROS_LOG_DIR=str(tmp / "ros_log"))
+    env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", TMPDIR=str(tmp), ROS_LOG_DIR=str(tmp / "ros_log"))
     return env
 
 

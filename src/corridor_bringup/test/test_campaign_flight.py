@@ -51,8 +51,9 @@ def test_a_hung_flight_is_stopped_at_its_timeout_and_recorded(tmp_path, monkeypa
 
 def test_the_flight_environment_has_no_domain_and_its_own_temp(tmp_path, monkeypatch):
     monkeypatch.setenv("ROS_DOMAIN_ID", "16")
+    monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET")
     env = flight_env(tmp_path)
-    assert "ROS_DOMAIN_ID" not in env
+    assert "ROS_DOMAIN_ID" not in env and env["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "LOCALHOST"
     assert env["TMPDIR"] == str(tmp_path) and env["ROS_LOG_DIR"] == str(tmp_path / "ros_log")
 
 
