@@ -5,7 +5,8 @@
 
 Prints the throughput table (flights per hour of wall time, whole command included: set-up,
 cluster start, results), the load average before and after, and for every seed the largest
-difference of the /ground_truth/odom positions between its serial and its parallel bag.
+difference of the /ground_truth/odom positions between its serial and its parallel bag
+(over the samples both have) and both sample counts.
 The last line reads `speedup R` (throughput with 2 workers over the serial one).
 """
 from __future__ import annotations
@@ -39,13 +40,14 @@ def campaign(spec: Path, out: Path, workers: int) -> float:
     return wall
 
 
-def trajectory_difference(a: Path, b: Path) -> tuple[float, bool]:
-    """(largest |Δ position| in m, same stamps) of two bags' ground truth."""
+def trajectory_difference(a: Path, b: Path) -> tuple[float, bool, int, int]:
+    """(largest |Δ position| in m, same stamps, samples of a, samples of b) of two bags' ground
+    truth, over the samples both have: a flight may go on for a few periods after mission
+    complete, depending on the load (the supervisor stops it on wall time)."""
     ra, rb = read_run(a), read_run(b)
-    if ra.t.shape != rb.t.shape or not np.array_equal(ra.t, rb.t):
-        n = min(len(ra.t), len(rb.t))
-        return float(np.abs(ra.position[:n] - rb.position[:n]).max()), False
-    return float(np.abs(ra.position - rb.position).max()), True
+    n = min(len(ra.t), len(rb.t))
+    diff = float(np.abs(ra.position[:n] - rb.position[:n]).max())
+    return diff, bool(np.array_equal(ra.t[:n], rb.t[:n])), len(ra.t), len(rb.t)
 
 
 def main() -> int:
@@ -66,14 +68,15 @@ def main() -> int:
     print("| workers | flights | wall [s] | flights per hour | speedup |\n|---|---|---|---|---|")
     for w, wall in walls.items():
         print(f"| {w} | {args.flights} | {wall:.1f} | {3600 * args.flights / wall:.1f} | {walls[1] / wall:.2f} |")
-    print("\n| seed | max abs position difference serial vs parallel [m] | same stamps |\n|---|---|---|")
+    print("\n| seed | max abs position difference, serial vs parallel [m] | same stamps | samples serial | "
+          "samples parallel |\n|---|---|---|---|---|")
     worst = 0.0
     for seed in range(args.flights):
         name = f"test_turn_seed{seed}"
-        diff, same = trajectory_difference(args.out / "workers1" / "flights" / name,
-                                           args.out / "workers2" / "flights" / name)
+        diff, same, n1, n2 = trajectory_difference(args.out / "workers1" / "flights" / name,
+                                                   args.out / "workers2" / "flights" / name)
         worst = max(worst, diff if same else float("inf"))
-        print(f"| {seed} | {diff:.3g} | {same} |")
+        print(f"| {seed} | {diff:.3g} | {same} | {n1} | {n2} |")
     print(f"deterministic {worst <= 1e-9} (worst {worst:.3g} m)")
     print(f"speedup {walls[1] / walls[2]:.2f}")
     return 0
