@@ -9,12 +9,12 @@ from corridor_bringup.campaign_spec import (
     parse_spec,
 )
 
-ISSUE_SPEC = {"scenes": ["test_turn", "two_corridors"], "seeds": [0, 1, 2], "resolution": "320x240",
+EXAMPLE_SPEC = {"scenes": ["test_turn", "two_corridors"], "seeds": [0, 1, 2], "resolution": "320x240",
               "params": {"vp_attitude_node:vp_threshold": [0.05, 0.1]}}
 
 
 def test_the_grid_crosses_scenes_axes_and_seeds():
-    spec = parse_spec(ISSUE_SPEC, "example", Path("."))
+    spec = parse_spec(EXAMPLE_SPEC, "example", Path("."))
     flights = spec.flights()
     assert spec.name == "example" and spec.timeout_s == DEFAULT_TIMEOUT_S
     assert len(flights) == 2 * 2 * 3
@@ -73,7 +73,7 @@ def test_a_scene_path_is_relative_to_the_spec_file(tmp_path):
 ])
 def test_a_bad_spec_is_refused_with_what_is_wrong(change, message):
     with pytest.raises(ValueError, match=message):
-        parse_spec({**ISSUE_SPEC, **change}, "x", Path("."))
+        parse_spec({**EXAMPLE_SPEC, **change}, "x", Path("."))
 
 
 def test_a_spec_without_scenes_or_an_unreadable_one_is_refused(tmp_path):
