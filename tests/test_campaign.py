@@ -11,7 +11,7 @@ from corridor_bringup.campaign_flight import DIED, OK
 from corridor_bringup.campaign_spec import parse_spec
 from distributed import Client
 
-from corridor_bringup import campaign
+from corridor_bringup import campaign, domain_pool
 
 CAMPAIGN = str(Path(__file__).resolve().parents[1] / "scripts" / "campaign.sh")
 SPEC = "name: ci\nscenes: [test_turn]\nseeds: [0, 1]\nresolution: 320x240\nduration: 4\ntimeout_s: 240\n"
@@ -66,3 +66,15 @@ def test_a_flight_whose_worker_fails_is_recorded_and_the_others_go_on(tmp_path, 
         ended = dict(campaign.run_flights(client, spec.flights(), 1, tmp_path, tmp_path, 10.0))
     assert [ended[f]["status"] for f in spec.flights()] == [OK, DIED, OK]
     assert ended[spec.flights()[1]]["error"] == "RuntimeError: worker lost"
+
+
+def test_the_campaign_holds_its_callers_domain_so_no_flight_gets_it(monkeypatch):
+    with domain_pool.acquire() as probe:  # a domain free right now
+        mine = probe.domain
+    monkeypatch.setenv("ROS_DOMAIN_ID", str(mine))
+    with campaign.caller_domain_reserved():
+        with pytest.raises(domain_pool.DomainBusy, match=f"pid {os.getpid()}"):
+            domain_pool.acquire(mine)
+        with domain_pool.acquire() as flight:
+            assert flight.domain != mine
+    domain_pool.acquire(mine).release()
