@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 from corridor_bringup.campaign_flight import DIED, OK
 from corridor_bringup.campaign_spec import parse_spec
-from distributed import Client
+from distributed import Client, LocalCluster
 
 from corridor_bringup import campaign, domain_pool
 
@@ -78,3 +78,11 @@ def test_the_campaign_holds_its_callers_domain_so_no_flight_gets_it(monkeypatch)
         with domain_pool.acquire() as flight:
             assert flight.domain != mine
     domain_pool.acquire(mine).release()
+
+
+def test_an_existing_cluster_takes_as_many_flights_as_it_has_threads():
+    with LocalCluster(n_workers=1, threads_per_worker=3, processes=False, dashboard_address=None) as cluster:
+        with campaign.engine(cluster.scheduler_address, None) as (client, window):
+            assert window == 3 and client.submit(sum, [1, 2]).result() == 3
+        with campaign.engine(cluster.scheduler_address, 2) as (_, window):
+            assert window == 2

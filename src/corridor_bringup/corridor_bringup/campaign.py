@@ -11,6 +11,7 @@ import json
 import logging
 import os
 import sys
+import uuid
 from collections.abc import Iterator
 from contextlib import contextmanager, suppress
 from itertools import islice
@@ -33,8 +34,8 @@ EXIT_OK, EXIT_ENGINE, EXIT_USAGE = 0, 1, 2
 def engine(address: str | None, workers: int | None) -> Iterator[tuple[Client, int]]:
     """(client, flights at once): the cluster at `address` (`workers`, else all its threads,
     at once), or a local one of `workers` (else the CPU count) single-threaded worker
-    processes started here. A worker lost in a flight fails that
-    flight at once (no retry: the flight's processes may still be running)."""
+    processes started here, whose scheduler fails a flight at once when its worker is lost
+    (no retry: the flight's processes may still be running)."""
     with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
         if address:
             with Client(address) as client:
@@ -53,7 +54,9 @@ def run_flights(client: Client, flights: list[Flight], window: int, root: Path, 
     by_key: dict[str, Flight] = {}
 
     def submit(flight: Flight):
-        future = client.submit(fly, flight, str(root), str(out), timeout_s, key=f"flight-{flight.name}", pure=False)
+        # a key of its own: another campaign on a shared scheduler may fly a flight of this name
+        future = client.submit(fly, flight, str(root), str(out), timeout_s,
+                               key=f"flight-{flight.name}-{uuid.uuid4().hex}")
         by_key[future.key] = flight
         return future
 
