@@ -8,6 +8,7 @@ logs/), `logs/<flight>.log` the supervisor's console, `records/<flight>.json` th
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import shutil
@@ -25,6 +26,8 @@ OK, FAILED, TIMEOUT, DIED = "ok", "failed", "timeout", "died"
 STOP_GRACE_S = 60.0
 """After a timeout, wall seconds between the SIGTERM (the supervisor stops its nodes and
 writes the summary) and a SIGKILL."""
+LEFTOVER_GRACE_S = 10.0
+"""Wall seconds a process left behind by a flight gets between SIGINT and SIGKILL."""
 COMPLETE_KEYS = ("mission_complete", "crashed", "sim_time_s", "processes_died", "interrupted")
 
 
@@ -45,6 +48,44 @@ def run_process(cmd: list[str], env: dict[str, str], timeout_s: float, log: Path
             out.write(f"\n[campaign] stopped after the flight's timeout of {timeout_s:g} s\n")
             return TIMEOUT, proc.returncode
     return (OK if code == 0 else DIED if code < 0 else FAILED), code
+
+
+def flight_processes(tmp: Path) -> list[int]:
+    """The processes started with this flight's TMPDIR (the supervisor's nodes, POV-Ray)."""
+    tag = f"TMPDIR={tmp}".encode()
+    pids = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                if tag in (entry / "environ").read_bytes().split(b"\0"):
+                    pids.append(int(entry.name))
+            except OSError:  # ended meanwhile, or another user's
+                continue
+    return pids
+
+
+def _signal_all(pids: list[int], sig: signal.Signals) -> None:
+    for pid in pids:
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(pid, sig)
+
+
+def _wait_gone(tmp: Path, seconds: float) -> list[int]:
+    """The flight's processes still there after at most `seconds`."""
+    deadline = time.monotonic() + seconds
+    while (alive := flight_processes(tmp)) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    return alive
+
+
+def stop_leftovers(tmp: Path) -> list[int]:
+    """SIGINT, then SIGKILL after `LEFTOVER_GRACE_S`, every process the flight left behind (a
+    supervisor killed while it starts its nodes leaves them running); their pids."""
+    left = flight_processes(tmp)
+    _signal_all(left, signal.SIGINT)
+    _signal_all(_wait_gone(tmp, LEFTOVER_GRACE_S), signal.SIGKILL)
+    _wait_gone(tmp, LEFTOVER_GRACE_S)
+    return left
 
 
 def complete_summary(folder: Path) -> dict | None:
@@ -91,12 +132,18 @@ def fly(flight: Flight, root: str, out: str, timeout_s: float) -> dict:
     start = time.monotonic()
     try:
         status, code = run_process(cmd, flight_env(tmp), timeout_s, console)
+        leftovers = stop_leftovers(tmp)
+        for logs in tmp.glob("sim-logs-*"):  # a supervisor killed before it moved its node logs
+            shutil.move(logs, flights / f"{flight.name}-logs")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+    if leftovers:
+        with console.open("a") as out:
+            out.write(f"[campaign] stopped {len(leftovers)} processes the flight left behind: pids {leftovers}\n")
     node_logs = next((p for p in (flights / flight.name / "logs", flights / f"{flight.name}-logs") if p.is_dir()),
                      None)
     record = {"flight": flight.name, "status": status, "exit_code": code,
-              "flight_wall_s": round(time.monotonic() - start, 3),
+              "flight_wall_s": round(time.monotonic() - start, 3), "processes_left": len(leftovers),
               "console_log": str(console.relative_to(out_p)),
               "node_logs": str(node_logs.relative_to(out_p)) if node_logs else None}
     (out_p / "records" / f"{flight.name}.json").write_text(json.dumps(record, indent=2) + "\n")

@@ -3,26 +3,17 @@ finished flight is skipped on resume; the report's numbers per cell."""
 import json
 import math
 import os
+import subprocess
 import sys
 import time
 from pathlib import Path
 
 import pytest
-from corridor_bringup.campaign_flight import (
-    DIED,
-    FAILED,
-    OK,
-    TIMEOUT,
-    complete_summary,
-    flight_env,
-    fly,
-    previous,
-    run_process,
-)
+from corridor_bringup import campaign_flight
+from corridor_bringup.campaign_flight import (DIED, FAILED, OK, TIMEOUT, complete_summary, flight_env,
+                                              flight_processes, fly, previous, run_process, stop_leftovers)
 from corridor_bringup.campaign_report import cell_stats, report_md, write_tables
 from corridor_bringup.campaign_spec import Flight
-
-from corridor_bringup import campaign_flight
 
 PY = sys.executable
 
@@ -47,6 +38,28 @@ def test_a_hung_flight_is_stopped_at_its_timeout_and_recorded(tmp_path, monkeypa
     assert log.startswith("up") and "stopped after the flight's timeout of 1 s" in log
     stops_on_sigterm = "import time; time.sleep(60)"
     assert run_process([PY, "-c", stops_on_sigterm], dict(os.environ), 0.5, tmp_path / "log2") == (TIMEOUT, -15)
+
+
+def test_processes_a_flight_leaves_behind_are_stopped(tmp_path, monkeypatch):
+    monkeypatch.setattr(campaign_flight, "LEFTOVER_GRACE_S", 1.0)
+    tmp = tmp_path / "flight_tmp"
+    tmp.mkdir()
+    leave = ("import subprocess, sys; code = 'import signal, time; signal.signal(signal.SIGINT, signal.SIG_IGN); "
+             "time.sleep(60)'; [subprocess.Popen([sys.executable, '-c', c], start_new_session=True) "
+             "for c in (code, 'import time; time.sleep(60)')]")
+    other = tmp_path / "other_tmp"  # another flight's process: untouched
+    with subprocess.Popen([PY, "-c", "import sys; sys.stdin.read()"], env=flight_env(other), stdin=subprocess.PIPE):
+        try:
+            assert run_process([PY, "-c", leave], flight_env(tmp), 30, tmp_path / "log") == (OK, 0)
+            assert len(flight_processes(tmp)) == 2 and len(flight_processes(other)) == 1
+            start = time.monotonic()
+            assert len(stop_leftovers(tmp)) == 2
+            assert flight_processes(tmp) == [] and len(flight_processes(other)) == 1
+            assert time.monotonic() - start < 5
+        finally:
+            campaign_flight.LEFTOVER_GRACE_S = 0.0
+            stop_leftovers(tmp)
+            stop_leftovers(other)
 
 
 def test_the_flight_environment_has_no_domain_and_its_own_temp(tmp_path, monkeypatch):
