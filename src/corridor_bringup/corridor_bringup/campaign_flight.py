@@ -138,8 +138,8 @@ def fly(flight: Flight, root: str, out: str, timeout_s: float) -> dict:
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     if leftovers:
-        with console.open("a") as out:
-            out.write(f"[campaign] stopped {len(leftovers)} processes the flight left behind: pids {leftovers}\n")
+        with console.open("a") as log:
+            log.write(f"[campaign] stopped {len(leftovers)} processes the flight left behind: pids {leftovers}\n")
     node_logs = next((p for p in (flights / flight.name / "logs", flights / f"{flight.name}-logs") if p.is_dir()),
                      None)
     record = {"flight": flight.name, "status": status, "exit_code": code,

@@ -91,14 +91,16 @@ def test_only_a_finished_flight_counts_as_done(tmp_path):
 def test_a_flight_whose_supervisor_fails_at_once_is_recorded_with_its_log(tmp_path):
     # a resolution the spec would refuse, to make the supervisor fail before any node starts
     flight = Flight("bad", "test_turn", 0, (("resolution", "320by240"),), ())
-    stale = tmp_path / "flights" / f"{flight.name}-logs"
-    stale.mkdir(parents=True)
+    stale = tmp_path / "flights" / f"{flight.name}-logs" / "old.log"  # of an unfinished earlier try
+    stale.parent.mkdir(parents=True)
+    stale.write_text("old")
     record = fly(flight, str(Path(__file__).resolve().parents[3]), str(tmp_path), 60.0)
     assert record["status"] == FAILED and record["exit_code"] not in (0, None)
     assert record["console_log"] == "logs/bad_seed0.log"
     assert "320by240" in (tmp_path / record["console_log"]).read_text()
     assert json.loads((tmp_path / "records" / "bad_seed0.json").read_text()) == record
     assert not stale.exists()
+    assert record["node_logs"] == "flights/bad_seed0-logs"  # kept from the supervisor's temporary folder
 
 
 def row(cell: str, status: str = OK, **summary) -> dict:
