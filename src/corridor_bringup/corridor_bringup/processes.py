@@ -54,10 +54,12 @@ def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:
     return values
 
 
-def start_nodes(opts: RunOptions, bag: Path, log_dir: Path, monitor: MonitorNode, env: dict[str, str]) -> list[Child]:
-    """Every node through run_node.sh; the simulator once the vision chain is up."""
+def start_nodes(opts: RunOptions, bag: Path, log_dir: Path, monitor: MonitorNode, env: dict[str, str],
+                domain_fd: int, children: list[Child]) -> None:
+    """Every node through run_node.sh, appended to ``children`` as it starts (so an interrupt
+    stops those already started); the simulator once the vision chain is up. Each child
+    inherits the domain lock's descriptor ``domain_fd``."""
     values = run_parameters(opts, bag)
-    children: list[Child] = []
     for exe, pkg in opts.nodes():
         # Node-scoped, or the params file's node-scoped value would win over a plain -p.
         overrides = [a for k, v in values[exe].items() for a in ("-p", f"{exe}:{k}:={v}")]
@@ -68,10 +70,9 @@ def start_nodes(opts: RunOptions, bag: Path, log_dir: Path, monitor: MonitorNode
         with log.open("w") as out:
             proc = subprocess.Popen([opts.run_node, pkg, exe, "--ros-args", "--params-file", str(params), *overrides],
                                     stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                    start_new_session=True, env=env)
+                                    start_new_session=True, env=env, pass_fds=(domain_fd,))
         children.append(Child(exe, proc, log))
         print(f"[sim] started {exe} (pid {proc.pid}), log {log}", flush=True)
-    return children
 
 
 def wait_for_chain(monitor: MonitorNode, children: list[Child], timeout_s: float) -> None:
