@@ -133,8 +133,9 @@ def fly(flight: Flight, root: str, out: str, timeout_s: float) -> dict:
     try:
         status, code = run_process(cmd, flight_env(tmp), timeout_s, console)
         leftovers = stop_leftovers(tmp)
-        for logs in tmp.glob("sim-logs-*"):  # a supervisor killed before it moved its node logs
-            shutil.move(logs, flights / f"{flight.name}-logs")
+        for work in tmp.glob("sim-run-*"):  # a supervisor killed before it moved its node logs
+            if (work / "logs").is_dir():
+                shutil.move(work / "logs", flights / f"{flight.name}-logs")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     if leftovers:

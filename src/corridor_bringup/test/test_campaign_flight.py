@@ -100,7 +100,7 @@ def test_a_flight_whose_supervisor_fails_at_once_is_recorded_with_its_log(tmp_pa
     assert "320by240" in (tmp_path / record["console_log"]).read_text()
     assert json.loads((tmp_path / "records" / "bad_seed0.json").read_text()) == record
     assert not stale.exists()
-    assert record["node_logs"] == "flights/bad_seed0-logs"  # kept from the supervisor's temporary folder
+    assert record["node_logs"] is None  # refused before any node started: no node log, nothing left
 
 
 def row(cell: str, status: str = OK, **summary) -> dict:

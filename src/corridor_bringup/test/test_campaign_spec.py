@@ -29,14 +29,14 @@ def test_the_grid_crosses_scenes_axes_and_seeds():
     assert flights[-1].name == "two_corridors_vp_threshold=0.1_seed2"
 
 
-def test_option_lists_are_axes_and_a_shared_name_keeps_its_node():
+def test_option_lists_and_param_lists_are_axes():
     spec = parse_spec({"scenes": "test_turn", "seeds": {"from": 3, "to": 4}, "duration": [5, 10],
-                       "vision_period": 0.5, "params": {"planner_node:scene": "test_turn",
-                                                        "render_node:scene": ["test_turn", "straight_70m"]}},
+                       "vision_period": 0.5, "params": {"planner_node:step_m": 0.5,
+                                                        "render_node:quality": [9, 5]}},
                       "x", Path("."))
     flights = spec.flights()
     assert len(flights) == 2 * 2 * 2
-    assert flights[0].cell == "test_turn_duration=5_scene=test_turn"
+    assert flights[0].cell == "test_turn_duration=5_quality=9"
     assert {f.seed for f in flights} == {3, 4}
     assert "--vision-period" in flights[0].mission_args() and "0.5" in flights[0].mission_args()
 

@@ -153,13 +153,13 @@ def test_two_concurrent_supervisors_get_different_domains_and_a_held_one_is_refu
     assert sorted(by_supervisor) == sorted(str(p.pid) for p in procs), outs
     assert all(len(d) == 1 for d in by_supervisor.values()), by_supervisor
     assert len(set.union(*by_supervisor.values())) == 2, by_supervisor
-    for p, out in zip(procs, outs):  # the fake nodes wrote no bag: exit 2, each with its domain in the log
-        assert p.returncode == 2 and re.search(r"ROS domain \d+", out), out
+    for p, out in zip(procs, outs):  # the fake nodes wrote no bag: exit 3, each with its domain in the log
+        assert p.returncode == 3 and re.search(r"ROS domain \d+", out), out
 
     with domain_pool.acquire(lock_dir=domain_pool.LOCK_DIR) as lease:
         refused = supervisor(tmp_path, run_node, "refused", env | {"ROS_DOMAIN_ID": str(lease.domain)})
         out = refused.communicate(timeout=60)[0]
     assert refused.returncode == 2
-    assert out.strip() == (f"error: ROS_DOMAIN_ID {lease.domain} is held by another run (pid {os.getpid()}); "
+    assert out.strip() == (f"sim.sh: error: ROS_DOMAIN_ID {lease.domain} is held by another run (pid {os.getpid()}); "
                            "unset ROS_DOMAIN_ID to get a free one"), out
     assert not (tmp_path / "refused").exists() and not (tmp_path / "refused-logs").exists()
