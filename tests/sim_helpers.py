@@ -20,3 +20,10 @@ def wait_for_line(proc: subprocess.Popen, pattern: str, timeout: float) -> re.Ma
         if m := re.search(pattern, buffer):
             return m
     raise AssertionError(f"no line {pattern!r} within {timeout} s:\n{buffer}")
+
+
+def sim_env(tmp: str | None = None) -> dict[str, str]:
+    """The environment of a sim.sh run started by a test: without the test's own ROS_DOMAIN_ID
+    (the run takes a free domain of the pool), with its own TMPDIR if given."""
+    env = {k: v for k, v in os.environ.items() if k != "ROS_DOMAIN_ID"}
+    return env | {"TMPDIR": str(tmp)} if tmp else env

@@ -8,7 +8,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from sim_helpers import wait_for_line
+from sim_helpers import sim_env, wait_for_line
 
 SIM = str(Path(__file__).resolve().parents[1] / "scripts" / "sim.sh")
 SMALL = ["--scene", "test_turn", "--resolution", "320x240"]
@@ -16,8 +16,7 @@ EXIT_USAGE, EXIT_DIED, EXIT_VISION = 2, 3, 4
 
 
 def sim(args: list[str], tmp: Path, timeout: float = 240.0) -> subprocess.CompletedProcess:
-    env = {**os.environ, "TMPDIR": str(tmp)}
-    return subprocess.run([SIM, *args], capture_output=True, text=True, timeout=timeout, env=env)
+    return subprocess.run([SIM, *args], capture_output=True, text=True, timeout=timeout, env=sim_env(tmp))
 
 
 # Every option's check is unit-tested in src/corridor_bringup/test/test_run_options.py; here the
@@ -60,7 +59,7 @@ def test_every_render_failing_exits_4_and_counts_the_failures(tmp_path):
 
 
 def test_a_hung_renderer_times_out_is_killed_and_listed(tmp_path):
-    env = {**os.environ, "TMPDIR": str(tmp_path)}
+    env = sim_env(tmp_path)
     proc = subprocess.Popen([SIM, *SMALL, "--duration", "6", "--out", str(tmp_path / "bags"), "--name", "hung",
                              "--param", "dynamics_node:lockstep_timeout_s:=0.5"],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env)

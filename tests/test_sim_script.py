@@ -7,7 +7,7 @@ import subprocess
 import time
 from pathlib import Path
 
-from sim_helpers import wait_for_line
+from sim_helpers import sim_env, wait_for_line
 
 SIM = str(Path(__file__).resolve().parents[1] / "scripts" / "sim.sh")
 SMALL = ["--resolution", "320x240"]
@@ -15,7 +15,7 @@ SMALL = ["--resolution", "320x240"]
 
 def test_success_flies_test_turn_and_writes_the_run_folder(tmp_path):
     run = subprocess.run([SIM, "--scene", "test_turn", *SMALL, "--duration", "30", "--out", str(tmp_path),
-                          "--name", "ok", "--seed", "3"], capture_output=True, text=True, timeout=300)
+                          "--name", "ok", "--seed", "3"], capture_output=True, text=True, timeout=300, env=sim_env())
     assert run.returncode == 0, run.stdout + run.stderr
     folder = tmp_path / "ok"
     summary = json.loads((folder / "summary.json").read_text())
@@ -40,7 +40,7 @@ def test_a_crash_exits_1_and_is_summarised(tmp_path):
     scene.write_text("name: narrow\nwidth: 0.9\nheight: 3.0\ncorridors:\n"
                      "- {start: [0.0, 0.0], direction: [1, 0], length: 10.0}\n")
     run = subprocess.run([SIM, "--scene", str(scene), *SMALL, "--duration", "30", "--out", str(tmp_path),
-                          "--name", "crash"], capture_output=True, text=True, timeout=300)
+                          "--name", "crash"], capture_output=True, text=True, timeout=300, env=sim_env())
     assert run.returncode == 1, run.stdout + run.stderr
     summary = json.loads((tmp_path / "crash" / "summary.json").read_text())
     assert summary["crashed"] and not summary["mission_complete"]
@@ -48,7 +48,7 @@ def test_a_crash_exits_1_and_is_summarised(tmp_path):
 
 def test_a_node_that_dies_exits_3(tmp_path):
     proc = subprocess.Popen([SIM, "--scene", "test_turn", *SMALL, "--duration", "60", "--out", str(tmp_path),
-                             "--name", "died"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+                             "--name", "died"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=sim_env())
     try:
         pid = int(wait_for_line(proc, r"started vp_attitude_node \(pid (\d+)\)", 120)[1])
         wait_for_line(proc, r"started dynamics_node", 120)  # the chain is up: the flight begins

@@ -123,3 +123,26 @@ def requested_domain(env: Mapping[str, str] | None = None) -> int | None:
     if not value.isdigit() or not 0 <= int(value) <= 232:
         raise ValueError(f"ROS_DOMAIN_ID={value!r} is not a ROS domain (0..232)")
     return int(value)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m corridor_bringup.domain_pool CMD ...``: run CMD holding a domain of the pool
+    (the requested ROS_DOMAIN_ID, or a free one), with ROS_DOMAIN_ID set to it. The test
+    command runs pytest this way, so in-process tests never share a graph with a flight."""
+    import sys
+
+    argv = sys.argv[1:] if argv is None else argv
+    if not argv:
+        print("usage: python -m corridor_bringup.domain_pool CMD [ARGS...]", file=sys.stderr)
+        return 2
+    try:
+        lease = acquire(requested_domain())
+    except (DomainBusy, ValueError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    os.set_inheritable(lease.fd, True)  # held by CMD for its whole life
+    os.execvpe(argv[0], argv, lease.env(os.environ))
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
