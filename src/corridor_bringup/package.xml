@@ -21,6 +21,7 @@
   <exec_depend>fisheye_render</exec_depend>
   <exec_depend>vp_attitude</exec_depend>
   <exec_depend>setpoint_planner</exec_depend>
+  <exec_depend>python3-foxglove-sdk</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
