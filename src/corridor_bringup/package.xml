@@ -21,6 +21,10 @@
   <exec_depend>fisheye_render</exec_depend>
   <exec_depend>vp_attitude</exec_depend>
   <exec_depend>setpoint_planner</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
+  <exec_depend>python3-dask</exec_depend>
+  <exec_depend>python3-distributed</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-foxglove-sdk</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
