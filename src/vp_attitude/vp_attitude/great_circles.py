@@ -58,69 +58,44 @@ def _inliers(rays, pixel_normals, normals, sin_tol, cos_grad) -> np.ndarray:
     return (d < sin_tol) & (g > cos_grad)
 
 
+@dataclass(frozen=True)
+class _Tolerances:
+    """The angular tolerances of one extraction, as sines and cosines."""
+
+    sin_tol: float
+    cos_grad: float
+    sin_sep: float
+    min_len: float
+
+    @classmethod
+    def of(cls, params: VpParams) -> _Tolerances:
+        return cls(
+            sin_tol=math.sin(math.radians(params.plane_inlier_deg)),
+            cos_grad=math.cos(math.radians(params.gradient_tolerance_deg)),
+            sin_sep=math.sin(math.radians(params.min_pair_separation_deg)),
+            min_len=math.radians(params.min_plane_length_deg),
+        )
+
+
 def extract_planes(edges: EdgePixels, params: VpParams, rng: np.random.Generator) -> Planes:
-    """Sequential RANSAC for great circles in every edge component."""
-    rays, pnorm, component = edges.rays, edges.pixel_normals, edges.component
-    n_points, n_comp = len(rays), len(edges.starts) - 1
-    sin_tol = math.sin(math.radians(params.plane_inlier_deg))
-    cos_grad = math.cos(math.radians(params.gradient_tolerance_deg))
-    sin_sep = math.sin(math.radians(params.min_pair_separation_deg))
-    min_len = math.radians(params.min_plane_length_deg)
-    point_plane = np.full(n_points, -1, dtype=np.int64)
+    """Sequential RANSAC for great circles in every edge component: per round, hypothesise one
+    plane per live component, refit it on its inliers, and accept or retire it."""
+    tol = _Tolerances.of(params)
+    n_comp = len(edges.starts) - 1
+    point_plane = np.full(len(edges.rays), -1, dtype=np.int64)
     alive = np.ones(n_comp, dtype=bool)
     normals, support, length = [], [], []
-    n_hyp, n_score = params.plane_hypotheses, params.plane_score_points
-
     for _ in range(params.max_planes_per_component):
-        act = np.flatnonzero((point_plane < 0) & alive[component])
-        comp_a = component[act]
-        counts = np.bincount(comp_a, minlength=n_comp)
+        act = np.flatnonzero((point_plane < 0) & alive[edges.component])
+        counts = np.bincount(edges.component[act], minlength=n_comp)
         alive &= counts >= params.min_plane_pixels
         cand = np.flatnonzero(alive)
         if cand.size == 0:
             break
-        first = np.concatenate([[0], np.cumsum(counts)[:-1]])
-        n_c, f_c = counts[cand], first[cand]
-        k_all = len(cand)
-
-        pairs = act[f_c[:, None, None] + (rng.random((k_all, n_hyp, 2)) * n_c[:, None, None]).astype(np.int64)]
-        h = np.cross(rays[pairs[..., 0]], rays[pairs[..., 1]])
-        h_norm = np.linalg.norm(h, axis=-1)
-        h /= np.maximum(h_norm, 1e-12)[..., None]
-        valid = h_norm > sin_sep
-        for end in (0, 1):
-            valid &= np.abs(np.einsum("kmj,kmj->km", pnorm[pairs[..., end]], h)) > cos_grad
-        sample = act[f_c[:, None] + (rng.random((k_all, n_score)) * n_c[:, None]).astype(np.int64)]
-        d = np.abs(h @ rays[sample].transpose(0, 2, 1)) < sin_tol
-        g = np.abs(h @ pnorm[sample].transpose(0, 2, 1)) > cos_grad
-        score = np.where(valid, (d & g).view(np.uint8).sum(axis=-1, dtype=np.int32), -1)
-        best = np.argmax(score, axis=1)
-        found = score[np.arange(k_all), best] > 0
-        hyp = h[np.arange(k_all), best]
-
-        slot = np.full(n_comp, -1, dtype=np.int64)
-        slot[cand] = np.arange(k_all)
-        on = slot[comp_a] >= 0
-        idx, key = act[on], slot[comp_a[on]]
-        near = _inliers(rays[idx], pnorm[idx], hyp[key], 3.0 * sin_tol, cos_grad)
-        idx, key = idx[near], key[near]
-        r_i, g_i = rays[idx], pnorm[idx]
-        for _refit in range(2):
-            inl = _inliers(r_i, g_i, hyp[key], sin_tol, cos_grad)
-            r_in = r_i[inl]
-            outer = (r_in[:, :, None] * r_in[:, None, :]).reshape(-1, 9)
-            scatter = _segment_sum(outer, key[inl], k_all).reshape(k_all, 3, 3)
-            enough = np.bincount(key[inl], minlength=k_all) >= 2
-            hyp = np.where(enough[:, None], smallest_eigvec(scatter), hyp)
-        inl = _inliers(r_i, g_i, hyp[key], sin_tol, cos_grad)
-        sup = np.bincount(key[inl], minlength=k_all)
-        mean = _segment_sum(r_i[inl], key[inl], k_all)
-        mean /= np.maximum(np.linalg.norm(mean, axis=1, keepdims=True), 1e-12)
-        cos_min = _segment_min(np.einsum("ij,ij->i", r_i[inl], mean[key[inl]]), key[inl], k_all)
-        arc = 2.0 * np.arccos(np.clip(cos_min, -1.0, 1.0))
-        accept = found & (sup >= params.min_plane_pixels) & (arc >= min_len)
-
-        plane_id = np.full(k_all, -1, dtype=np.int64)
+        hyp, found = _hypothesise(edges, act, counts, cand, params, tol, rng)
+        idx, key, inl, hyp = _refit(edges, act, cand, hyp, tol)
+        accept, sup, arc = _accept(edges.rays[idx], key, inl, found, len(cand), params, tol)
+        plane_id = np.full(len(cand), -1, dtype=np.int64)
         plane_id[accept] = len(support) + np.arange(int(accept.sum()))
         take = inl & accept[key]
         point_plane[idx[take]] = plane_id[key[take]]
@@ -128,10 +103,72 @@ def extract_planes(edges: EdgePixels, params: VpParams, rng: np.random.Generator
         support.extend(sup[accept].tolist())
         length.extend(np.degrees(arc[accept]).tolist())
         alive[cand[~accept]] = False
-
     return Planes(
         normals=np.concatenate(normals) if normals else np.zeros((0, 3)),
         support=np.asarray(support, dtype=np.int64),
         length_deg=np.asarray(length, dtype=float),
         point_plane=point_plane,
     )
+
+
+def _hypothesise(
+    edges: EdgePixels, act: np.ndarray, counts: np.ndarray, cand: np.ndarray, params: VpParams,
+    tol: _Tolerances, rng: np.random.Generator,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Best point-pair hypothesis n = p1 x p2 of every candidate component, scored on sampled
+    pixels; (normals (K, 3), found (K,): some hypothesis had support)."""
+    rays, pnorm = edges.rays, edges.pixel_normals
+    n_hyp, n_score, k_all = params.plane_hypotheses, params.plane_score_points, len(cand)
+    first = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    n_c, f_c = counts[cand], first[cand]
+    pairs = act[f_c[:, None, None] + (rng.random((k_all, n_hyp, 2)) * n_c[:, None, None]).astype(np.int64)]
+    h = np.cross(rays[pairs[..., 0]], rays[pairs[..., 1]])
+    h_norm = np.linalg.norm(h, axis=-1)
+    h /= np.maximum(h_norm, 1e-12)[..., None]
+    valid = h_norm > tol.sin_sep
+    for end in (0, 1):
+        valid &= np.abs(np.einsum("kmj,kmj->km", pnorm[pairs[..., end]], h)) > tol.cos_grad
+    sample = act[f_c[:, None] + (rng.random((k_all, n_score)) * n_c[:, None]).astype(np.int64)]
+    d = np.abs(h @ rays[sample].transpose(0, 2, 1)) < tol.sin_tol
+    g = np.abs(h @ pnorm[sample].transpose(0, 2, 1)) > tol.cos_grad
+    score = np.where(valid, (d & g).view(np.uint8).sum(axis=-1, dtype=np.int32), -1)
+    best = np.argmax(score, axis=1)
+    return h[np.arange(k_all), best], score[np.arange(k_all), best] > 0
+
+
+def _refit(
+    edges: EdgePixels, act: np.ndarray, cand: np.ndarray, hyp: np.ndarray, tol: _Tolerances
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Two SVD refits of each hypothesis on its inliers among its component's free pixels.
+
+    Returns (pixel indices near a hypothesis, their hypothesis, inlier mask, refitted normals)."""
+    comp_a = edges.component[act]
+    k_all = len(cand)
+    slot = np.full(len(edges.starts) - 1, -1, dtype=np.int64)
+    slot[cand] = np.arange(k_all)
+    on = slot[comp_a] >= 0
+    idx, key = act[on], slot[comp_a[on]]
+    near = _inliers(edges.rays[idx], edges.pixel_normals[idx], hyp[key], 3.0 * tol.sin_tol, tol.cos_grad)
+    idx, key = idx[near], key[near]
+    r_i, g_i = edges.rays[idx], edges.pixel_normals[idx]
+    for _refit_round in range(2):
+        inl = _inliers(r_i, g_i, hyp[key], tol.sin_tol, tol.cos_grad)
+        r_in = r_i[inl]
+        outer = (r_in[:, :, None] * r_in[:, None, :]).reshape(-1, 9)
+        scatter = _segment_sum(outer, key[inl], k_all).reshape(k_all, 3, 3)
+        enough = np.bincount(key[inl], minlength=k_all) >= 2
+        hyp = np.where(enough[:, None], smallest_eigvec(scatter), hyp)
+    return idx, key, _inliers(r_i, g_i, hyp[key], tol.sin_tol, tol.cos_grad), hyp
+
+
+def _accept(
+    r_i: np.ndarray, key: np.ndarray, inl: np.ndarray, found: np.ndarray, k_all: int, params: VpParams,
+    tol: _Tolerances,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Planes with enough inlier pixels over a long enough arc; (accept, support, arc in rad)."""
+    sup = np.bincount(key[inl], minlength=k_all)
+    mean = _segment_sum(r_i[inl], key[inl], k_all)
+    mean /= np.maximum(np.linalg.norm(mean, axis=1, keepdims=True), 1e-12)
+    cos_min = _segment_min(np.einsum("ij,ij->i", r_i[inl], mean[key[inl]]), key[inl], k_all)
+    arc = 2.0 * np.arccos(np.clip(cos_min, -1.0, 1.0))
+    return found & (sup >= params.min_plane_pixels) & (arc >= tol.min_len), sup, arc
