@@ -19,18 +19,23 @@ vp_attitude_node:
     max_planes_per_component: 4
     min_plane_pixels: 20             # support of a kept plane
     min_plane_length_deg: 3.0        # angular length of a kept plane
-    # 3. Vanishing directions, sequential RANSAC on the plane normals (eq. 3.1-3.3).
+    # 3. Vanishing directions from the plane normals (eq. 3.1-3.3).
+    method: triads                   # triads: best orthogonal triad of several RANSAC directions; sequential: the seed's
     vp_threshold: 0.1                # inlier: |n . v| < threshold (the seed: 0.1-0.22)
     vp_confidence: 0.999             # p in eq. 3.3
     vp_inlier_ratio: 0.2             # w in eq. 3.3 (assumed share of inliers)
     vp_max_iterations: 2000
     min_normal_separation_deg: 3.0   # near-parallel normal pairs are discarded (eq. 3.1)
+    triad_candidates: 5              # triads: directions taken by sequential RANSAC, each removing its voters
     refine_threshold: 0.02           # inlier |n . v| for the joint least-squares refit
     # 5. Acceptance.
     min_planes_per_direction: 3      # on each of the two best-supported directions
     max_orthogonality_error_deg: 5.0 # refits of the two best-supported directions vs 90 deg (if both have 2 x min planes)
     max_fit_rms_deg: 0.6             # RMS of asin(n . v) over the refit's inliers
-    max_jump_deg: 8.0                # estimate vs predicted attitude
+    attitude_sigma_floor_deg: 0.2    # added in quadrature to the refit's sigma per axis (errors its residuals do not show)
+    gate_chi2: 16.27                 # jump gate: squared Mahalanobis distance to the prediction (3 dof, p = 0.999)
+    default_prior_sigma_deg: 2.0     # per-axis sigma of /odom's attitude when it declares no covariance, or of no /odom
     reinit_after_rejections: 5       # consecutive rejections after which the prediction restarts from /odom
     min_image_level: 8               # an image whose brightest pixel is darker is "black"
+    mount_rpy_deg: [180.0, 0.0, -90.0]  # camera mount R_base_cam, extrinsic xyz (the contract's, INTERFACES.md "Frames")
     seed: 0                          # RNG seed (per frame: seed and stamp), for determinism

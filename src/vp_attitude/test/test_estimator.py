@@ -13,8 +13,9 @@ from synthetic import camera_rotation, corridor_segments, render_lines
 from vp_attitude.estimate_cli import main as estimate_main
 from vp_attitude.estimator import draw_debug, estimate_attitude, frame_rng
 from vp_attitude.params import VpParams
-from vp_attitude.prediction import AttitudePredictor
+from vp_attitude.prediction import AttitudePredictor, OdomAttitude, Prior
 from vp_attitude.rotation import rotation_angle_deg
+from vp_attitude.uncertainty import isotropic
 
 MODEL = FisheyeModel.default()
 PARAMS = VpParams.load()
@@ -70,14 +71,21 @@ def test_rejections() -> None:
 def test_predictor_carries_estimate_with_odom_and_restarts() -> None:
     bias = Rotation.from_euler("z", 4.0, degrees=True).as_matrix()  # /odom's constant yaw error (world side)
     R0, R1 = camera_rotation(0.02, 0.0, 0.3), camera_rotation(0.05, -0.03, 0.6)
+    odom_cov, est_cov, default = isotropic(1.0), isotropic(0.3), isotropic(2.0)
     pred = AttitudePredictor()
-    assert rotation_angle_deg(pred.predict(R0 @ bias), R0 @ bias) < 1e-6  # first frame: /odom
-    pred.update(True, R0, R0 @ bias, reinit_after=3)
-    assert rotation_angle_deg(pred.predict(R1 @ bias), R1) < 1e-6  # the bias cancels
+    first = pred.predict(OdomAttitude(R0 @ bias, odom_cov), default)
+    assert rotation_angle_deg(first.R_cam_world, R0 @ bias) < 1e-6  # first frame: /odom
+    np.testing.assert_allclose(first.cov_world, odom_cov)
+    pred.update(Prior(R0, est_cov), OdomAttitude(R0 @ bias, odom_cov), reinit_after=3)
+    carried = pred.predict(OdomAttitude(R1 @ bias, None), default)
+    assert rotation_angle_deg(carried.R_cam_world, R1) < 1e-6  # the bias cancels
+    np.testing.assert_allclose(carried.cov_world, default + odom_cov + est_cov)  # no declared covariance now
     for _ in range(3):
-        pred.update(False, None, R1 @ bias, reinit_after=3)
-    assert rotation_angle_deg(pred.predict(R1 @ bias), R1 @ bias) < 1e-6  # restarted from /odom
-    assert rotation_angle_deg(AttitudePredictor().predict(None), R_BASE_CAM.T) < 1e-6
+        pred.update(None, OdomAttitude(R1 @ bias), reinit_after=3)
+    assert rotation_angle_deg(pred.predict(OdomAttitude(R1 @ bias), default).R_cam_world, R1 @ bias) < 1e-6
+    level = AttitudePredictor().predict(None, default)
+    assert rotation_angle_deg(level.R_cam_world, R_BASE_CAM.T) < 1e-6
+    np.testing.assert_allclose(level.cov_world, default)
 
 
 def test_estimate_cli(tmp_path, capsys) -> None:
@@ -105,10 +113,11 @@ def test_labels_stay_right_through_a_90_degree_turn() -> None:
     pred = AttitudePredictor()
     for k, yaw in enumerate(np.radians(np.arange(0.0, 91.0, 15.0))):
         R = camera_rotation(np.radians(3.0), np.radians(-4.0), yaw)
-        R_odom = R @ bias
+        odom = OdomAttitude(R @ bias, isotropic(3.0))
+        prior = pred.predict(odom, isotropic(PARAMS.default_prior_sigma_deg))
         img = render_lines(MODEL, R, np.array([20.0, 0.3, 1.4]), SEGMENTS)
-        res = estimate_attitude(img, MODEL, pred.predict(R_odom), PARAMS, frame_rng(0, k))
-        pred.update(res.accepted, res.R_cam_world, R_odom, PARAMS.reinit_after_rejections)
+        res = estimate_attitude(img, MODEL, prior.R_cam_world, PARAMS, frame_rng(0, k), prior.cov_world)
+        pred.update(res.as_prior(), odom, PARAMS.reinit_after_rejections)
         assert res.accepted, (k, res.reason)
         assert rotation_angle_deg(res.R_cam_world, R) < 0.5
     assert res.R_cam_world[0, 0] > 0.99  # facing +y after the turn: world +x is the camera's +x

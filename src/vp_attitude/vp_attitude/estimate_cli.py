@@ -10,15 +10,15 @@ import yaml
 from scipy.spatial.transform import Rotation
 
 from fisheye_camera.camera import FisheyeModel
-from fisheye_camera.mount import R_BASE_CAM
+from fisheye_camera.mount import R_world_cam, mount_rotation
 
 from .estimator import draw_debug, estimate_attitude, frame_rng
-from .params import VpParams
-from .prediction import camera_from_base
+from .params import MOUNT_PARAMETER, VpParams, load_parameter_dict
+from .uncertainty import isotropic
 
-
-JUMP_FREE_DEG = 45.0
-"""The CLI's prior is a rough guess: any labelling within 45 deg of it is the nearest one."""
+ROUGH_PRIOR_SIGMA_DEG = 45.0
+"""The CLI's prior is a rough guess: it labels the axes (any labelling within 45 deg of it is the
+nearest one) but, with this sigma per axis, neither gates the jump nor picks the triad."""
 
 
 def load_camera_info(path: str) -> FisheyeModel:
@@ -38,9 +38,9 @@ def load_camera_info(path: str) -> FisheyeModel:
         raise ValueError(f"{path}: not a camera calibration / CameraInfo YAML ({exc})") from exc
 
 
-def vehicle_rpy_deg(R_cam_world: np.ndarray) -> np.ndarray:
+def vehicle_rpy_deg(R_cam_world: np.ndarray, R_base_cam: np.ndarray) -> np.ndarray:
     """Roll, pitch, yaw (deg, ZYX) of R_world_base = R_cam_world^T R_base_cam^T."""
-    R_world_base = R_cam_world.T @ R_BASE_CAM.T
+    R_world_base = R_cam_world.T @ R_base_cam.T
     yaw, pitch, roll = Rotation.from_matrix(R_world_base).as_euler("ZYX", degrees=True)
     return np.array([roll, pitch, yaw])
 
@@ -62,19 +62,20 @@ def main(argv: list[str] | None = None) -> int:
         ap.error(f"cannot read image {args.image}")
     try:
         model = load_camera_info(args.camera_info)
-        params = VpParams.load(args.params).replace(max_jump_deg=JUMP_FREE_DEG)
-    except (OSError, ValueError) as exc:
+        params = VpParams.load(args.params)
+        mount = mount_rotation(load_parameter_dict(args.params)[MOUNT_PARAMETER])
+    except (OSError, ValueError, KeyError) as exc:
         ap.error(str(exc))
     rgb = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
     r, p, y = np.radians(args.prior_rpy)
-    prior = camera_from_base(Rotation.from_euler("ZYX", [y, p, r]).as_matrix())
-    result = estimate_attitude(rgb, model, prior, params, frame_rng(params.seed, 0))
+    prior = R_world_cam(Rotation.from_euler("ZYX", [y, p, r]).as_matrix(), mount).T
+    result = estimate_attitude(rgb, model, prior, params, frame_rng(params.seed, 0), isotropic(ROUGH_PRIOR_SIGMA_DEG))
 
     print(f"result: {'accepted' if result.accepted else 'rejected: ' + result.reason}")
     if result.R_cam_world is not None:
         q = Rotation.from_matrix(result.R_cam_world).as_quat()
         print("R_cam_world quaternion (x y z w): " + " ".join(f"{v:.6f}" for v in q))
-        print("vehicle roll pitch yaw (deg): " + " ".join(f"{v:.3f}" for v in vehicle_rpy_deg(result.R_cam_world)))
+        print("vehicle roll pitch yaw (deg): " + " ".join(f"{v:.3f}" for v in vehicle_rpy_deg(result.R_cam_world, mount)))
     x, yy, z = result.planes_per_direction
     print(f"planes: {result.planes} (world x {x}, y {yy}, z {z})")
     print(f"fit_rms_deg {result.fit_rms_deg:.3f} orthogonality_deg {result.orthogonality_deg:.3f} "

@@ -1,7 +1,8 @@
 """The estimator core: one fisheye image -> R_cam_world, with acceptance (seed §3).
 
 `estimate_attitude` runs the stages in order (edges, great circles, vanishing
-directions, ordering, joint refit) and judges the evidence (step 5 of issue 4).
+directions, ordering, joint refit) and judges the evidence: support, orthogonality,
+fit, and the jump gate against the prediction (seed §3.2).
 Pure NumPy/OpenCV, no ROS: the node, the `estimate` CLI and tuning tools call it.
 """
 from __future__ import annotations
@@ -19,7 +20,10 @@ from fisheye_camera.camera import FisheyeModel
 from .edges import detect_edges, to_gray
 from .great_circles import extract_planes
 from .params import VpParams
+from .prediction import Prior
 from .rotation import order_rotation, rotation_angle_deg
+from .triads import best_triad
+from .uncertainty import camera_to_world, isotropic, mahalanobis2, refit_covariance
 from .vanishing import refine_rotation, refit_direction, three_directions
 
 REJECT_REASONS: tuple[str, ...] = (
@@ -40,11 +44,18 @@ AXIS_COLOURS_RGB: np.ndarray = np.array([[255, 40, 40], [40, 230, 40], [60, 120,
 
 @dataclass(frozen=True)
 class VpResult:
-    """Outcome of one frame. R_cam_world is set whenever a rotation was computed."""
+    """Outcome of one frame. R_cam_world is set whenever a rotation was computed.
+
+    For an accepted frame, `plane_normals` (N, 3) are the line projections' plane normals in
+    the camera frame (sign arbitrary), `plane_labels` (N,) the world axis each is orthogonal
+    to (0/1/2 = world x/y/z, -1 unassigned), `R_cam_world` the estimate and `cov_cam` its
+    covariance about the camera's axes (rad^2, uncertainty.refit_covariance).
+    """
 
     accepted: bool
     reason: str                                   # "accepted" or one of REJECT_REASONS
     R_cam_world: np.ndarray | None = None
+    cov_cam: np.ndarray | None = None
     planes: int = 0
     planes_per_direction: tuple[int, int, int] = (0, 0, 0)  # world x, y, z
     plane_normals: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
@@ -55,7 +66,14 @@ class VpResult:
     fit_rms_deg: float = math.nan
     orthogonality_deg: float = math.nan
     jump_deg: float = math.nan
+    jump_chi2: float = math.nan                   # squared Mahalanobis distance to the prediction
     ms: float = 0.0
+
+    def as_prior(self) -> Prior | None:
+        """The accepted estimate with its covariance about the world's axes (None if rejected)."""
+        if not self.accepted:
+            return None
+        return Prior(self.R_cam_world, camera_to_world(self.cov_cam, self.R_cam_world))
 
 
 def frame_rng(seed: int, stamp_ns: int) -> np.random.Generator:
@@ -79,9 +97,12 @@ def estimate_attitude(
     R_cam_world_prior: np.ndarray,
     params: VpParams,
     rng: np.random.Generator,
+    prior_cov: np.ndarray | None = None,
 ) -> VpResult:
-    """R_cam_world of one grey or RGB fisheye image, labelled after the prior."""
-    return attitude_from_planes(line_planes(image, model, params, rng), R_cam_world_prior, params, rng)
+    """R_cam_world of one grey or RGB fisheye image, labelled after the prior, gated by the
+    prior's covariance (world axes, rad^2; None: `default_prior_sigma_deg` per axis)."""
+    evidence = line_planes(image, model, params, rng)
+    return attitude_from_planes(evidence, R_cam_world_prior, params, rng, prior_cov)
 
 
 def line_planes(image: np.ndarray, model: FisheyeModel, params: VpParams, rng: np.random.Generator) -> VpResult:
@@ -111,12 +132,17 @@ def line_planes(image: np.ndarray, model: FisheyeModel, params: VpParams, rng: n
 
 
 def attitude_from_planes(
-    evidence: VpResult, R_cam_world_prior: np.ndarray, params: VpParams, rng: np.random.Generator
+    evidence: VpResult,
+    R_cam_world_prior: np.ndarray,
+    params: VpParams,
+    rng: np.random.Generator,
+    prior_cov: np.ndarray | None = None,
 ) -> VpResult:
     """Vanishing directions, ordering, joint refit and acceptance (seed §3.2) on `line_planes`' output."""
     t0 = time.perf_counter()
     if evidence.reason != "planes":
         return evidence
+    cov_prior = isotropic(params.default_prior_sigma_deg) if prior_cov is None else prior_cov
 
     def done(reason: str, **kw) -> VpResult:
         ms = evidence.ms + 1e3 * (time.perf_counter() - t0)
@@ -125,6 +151,29 @@ def attitude_from_planes(
     normals = evidence.plane_normals
     if len(normals) < 2 * params.min_planes_per_direction:
         return done("few_planes")
+    R = _directions(normals, R_cam_world_prior, cov_prior, params, rng)
+    if R is None:
+        return done("no_directions")
+    R, _ = refine_rotation(normals, R, params.vp_threshold, iterations=2)
+    R, labels = refine_rotation(normals, R, params.refine_threshold)
+    found = _fit_figures(normals, labels, R, R_cam_world_prior, cov_prior, params)
+    if sorted(found["planes_per_direction"])[1] < params.min_planes_per_direction:
+        return done("weak_directions", **found)
+    if found["orthogonality_deg"] > params.max_orthogonality_error_deg:
+        return done("not_orthogonal", **found)
+    if not found["fit_rms_deg"] <= params.max_fit_rms_deg or found["cov_cam"] is None:
+        return done("poor_fit", **found)
+    if not found["jump_chi2"] <= params.gate_chi2:
+        return done("jump", **found)
+    return done("accepted", **found)
+
+
+def _directions(
+    normals: np.ndarray, R_prior: np.ndarray, cov_prior: np.ndarray, params: VpParams, rng: np.random.Generator
+) -> np.ndarray | None:
+    """R_cam_world seed from the vanishing directions: the best triad, or the seed's sequential scheme."""
+    if params.method == "triads":
+        return best_triad(normals, R_prior, cov_prior, params, rng)
     directions = three_directions(
         normals,
         params.vp_threshold,
@@ -134,31 +183,29 @@ def attitude_from_planes(
         params.min_normal_separation_deg,
         rng,
     )
-    if directions is None:
-        return done("no_directions")
-    R = order_rotation(directions, R_cam_world_prior)
-    R, _ = refine_rotation(normals, R, params.vp_threshold, iterations=2)
-    R, labels = refine_rotation(normals, R, params.refine_threshold)
-    per_dir = tuple(int(c) for c in np.bincount(labels[labels >= 0], minlength=3))
+    return None if directions is None else order_rotation(directions, R_prior)
+
+
+def _fit_figures(
+    normals: np.ndarray, labels: np.ndarray, R: np.ndarray, R_prior: np.ndarray, cov_prior: np.ndarray,
+    params: VpParams,
+) -> dict:
+    """The refit's labels, support, residual, orthogonality, covariance and jump, as VpResult fields."""
     used = labels >= 0
     residual = np.einsum("ij,ij->i", normals[used], R[:, labels[used]].T)
-    found = dict(
+    cov_cam = refit_covariance(normals, labels, R, params.attitude_sigma_floor_deg)
+    cov_jump = cov_prior + (isotropic(params.attitude_sigma_floor_deg) if cov_cam is None
+                            else camera_to_world(cov_cam, R))
+    return dict(
         R_cam_world=R,
+        cov_cam=cov_cam,
         plane_labels=labels,
-        planes_per_direction=per_dir,
+        planes_per_direction=tuple(int(c) for c in np.bincount(labels[used], minlength=3)),
         fit_rms_deg=float(np.degrees(np.sqrt(np.mean(np.arcsin(np.abs(residual)) ** 2)))) if used.any() else math.nan,
         orthogonality_deg=_orthogonality_error_deg(normals, labels, R, params.min_planes_per_direction),
-        jump_deg=rotation_angle_deg(R, R_cam_world_prior),
+        jump_deg=rotation_angle_deg(R, R_prior),
+        jump_chi2=mahalanobis2(R, R_prior, cov_jump),
     )
-    if sorted(per_dir)[1] < params.min_planes_per_direction:
-        return done("weak_directions", **found)
-    if found["orthogonality_deg"] > params.max_orthogonality_error_deg:
-        return done("not_orthogonal", **found)
-    if not found["fit_rms_deg"] <= params.max_fit_rms_deg:
-        return done("poor_fit", **found)
-    if not found["jump_deg"] <= params.max_jump_deg:
-        return done("jump", **found)
-    return done("accepted", **found)
 
 
 def _orthogonality_error_deg(normals: np.ndarray, labels: np.ndarray, R: np.ndarray, min_planes: int) -> float:

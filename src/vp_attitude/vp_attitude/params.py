@@ -11,28 +11,23 @@ from pathlib import Path
 
 import yaml
 
+from fisheye_camera.share import share_dir
+
 NODE_NAME = "vp_attitude_node"
 PACKAGE = "vp_attitude"
+MOUNT_PARAMETER = "mount_rpy_deg"
+"""The node's one parameter outside VpParams: the camera mount (R_base_cam), not a threshold."""
+METHODS: tuple[str, ...] = ("triads", "sequential")
+"""Vanishing-direction search: orthogonal triads (default) or the seed's sequential scheme (§3.2)."""
 
 
 def default_params_path() -> Path:
-    """config/vp_attitude_node.yaml in the install share dir, else in the source tree."""
-    try:
-        from ament_index_python.packages import PackageNotFoundError, get_package_share_directory
-
-        try:
-            path = Path(get_package_share_directory(PACKAGE)) / "config" / f"{NODE_NAME}.yaml"
-            if path.is_file():
-                return path
-        except PackageNotFoundError:
-            pass
-    except ImportError:
-        pass
-    return Path(__file__).resolve().parent.parent / "config" / f"{NODE_NAME}.yaml"
+    """config/vp_attitude_node.yaml in the package's share dir (its source tree if not installed)."""
+    return share_dir(PACKAGE) / "config" / f"{NODE_NAME}.yaml"
 
 
 def load_parameter_dict(path: str | Path | None = None) -> dict:
-    """The `ros__parameters` mapping of vp_attitude_node in a params YAML."""
+    """The `ros__parameters` mapping of vp_attitude_node in a params YAML (the mount included)."""
     path = Path(path) if path is not None else default_params_path()
     with open(path, encoding="utf-8") as fh:
         data = yaml.safe_load(fh)
@@ -61,19 +56,27 @@ class VpParams:
     max_planes_per_component: int
     min_plane_pixels: int
     min_plane_length_deg: float
+    method: str
     vp_threshold: float
     vp_confidence: float
     vp_inlier_ratio: float
     vp_max_iterations: int
     min_normal_separation_deg: float
+    triad_candidates: int
     refine_threshold: float
     min_planes_per_direction: int
     max_orthogonality_error_deg: float
     max_fit_rms_deg: float
-    max_jump_deg: float
+    attitude_sigma_floor_deg: float
+    gate_chi2: float
+    default_prior_sigma_deg: float
     reinit_after_rejections: int
     min_image_level: int
     seed: int
+
+    def __post_init__(self) -> None:
+        if self.method not in METHODS:
+            raise ValueError(f"method must be one of {METHODS}, not {self.method!r}")
 
     @classmethod
     def from_dict(cls, values: dict) -> VpParams:
@@ -83,13 +86,15 @@ class VpParams:
         missing = set(names) - set(values)
         if unknown or missing:
             raise ValueError(f"VpParams: unknown {sorted(unknown)}, missing {sorted(missing)}")
-        cast = {"int": int, "float": float}
+        cast = {"int": int, "float": float, "str": str}
         return cls(**{k: cast[names[k]](v) for k, v in values.items()})
 
     @classmethod
     def load(cls, path: str | Path | None = None) -> VpParams:
         """The defaults (installed YAML) or the node's section of another params file."""
-        return cls.from_dict(load_parameter_dict(path))
+        values = load_parameter_dict(path)
+        values.pop(MOUNT_PARAMETER, None)
+        return cls.from_dict(values)
 
     def replace(self, **changes) -> VpParams:
         """A copy with some fields changed (types cast like from_dict)."""

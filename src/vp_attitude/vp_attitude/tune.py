@@ -30,13 +30,14 @@ import numpy as np
 from rosbags.highlevel import AnyReader, AnyReaderError
 from rosbags.rosbag2 import ReaderError
 from rosbags.typesys import Stores, get_typestore
-from scipy.spatial.transform import Rotation
 
 from fisheye_camera.camera import FisheyeModel
+from fisheye_camera.mount import R_cam_world
 
 from .estimator import PLANE_STAGE_FIELDS, VpResult, attitude_from_planes, draw_debug, frame_rng, line_planes
 from .params import VpParams
-from .prediction import AttitudePredictor, camera_from_base
+from .prediction import AttitudePredictor, OdomAttitude
+from .uncertainty import isotropic, odom_attitude_covariance
 from .rotation import rotation_angle_deg
 
 DEFAULT_GRID = {"vp_threshold": [0.0005, 0.05, 0.1, 0.15, 0.22, 0.3, 0.6]}
@@ -55,13 +56,13 @@ class Frame:
     stamp_ns: int
     image: np.ndarray
     model: FisheyeModel
-    R_odom: np.ndarray | None      # /odom attitude composed with the mount (the node's prior input)
+    odom: OdomAttitude | None      # /odom attitude composed with the mount (the node's prior input)
     R_true: np.ndarray             # ground-truth R_cam_world
 
 
-def _attitude(odom) -> np.ndarray:
+def _attitude(odom) -> OdomAttitude:
     q = odom.pose.pose.orientation
-    return camera_from_base(Rotation.from_quat([q.x, q.y, q.z, q.w]).as_matrix())
+    return OdomAttitude(R_cam_world([q.x, q.y, q.z, q.w]), odom_attitude_covariance(odom.pose.covariance))
 
 
 def _image(msg) -> np.ndarray:
@@ -97,7 +98,7 @@ def load_frames(bag: Path) -> list[Frame]:
                 elif conn.topic == "/odom":
                     odom[t] = _attitude(msg)
                 else:
-                    truth[t] = _attitude(msg)
+                    truth[t] = _attitude(msg).R_cam_world
     except (AnyReaderError, ReaderError, EOFError, OSError) as e:
         raise BagError(f"{bag}: unreadable or truncated bag ({e})") from None
     odom_stamps = np.array(sorted(odom))
@@ -128,8 +129,9 @@ def replay(frames: list[Frame], planes, params: VpParams) -> list[VpResult]:
     """The node's sequence of estimates on these frames (prior chain included)."""
     predictor, results = AttitudePredictor(), []
     for frame, (evidence, rng) in zip(frames, planes):
-        result = attitude_from_planes(evidence, predictor.predict(frame.R_odom), params, copy.deepcopy(rng))
-        predictor.update(result.accepted, result.R_cam_world, frame.R_odom, params.reinit_after_rejections)
+        prior = predictor.predict(frame.odom, isotropic(params.default_prior_sigma_deg))
+        result = attitude_from_planes(evidence, prior.R_cam_world, params, copy.deepcopy(rng), prior.cov_world)
+        predictor.update(result.as_prior(), frame.odom, params.reinit_after_rejections)
         results.append(result)
     return results
 

@@ -1,0 +1,79 @@
+"""Vanishing directions as the best orthogonal triad (the Manhattan frame among distractors).
+
+The seed's sequential scheme (§3.2) takes the most-voted direction, then the most-voted one
+orthogonal to it. A strong non-Manhattan family (an exterior building at another yaw, blind
+slats, shadow stripes) can outvote a true direction and take its place. Here several
+directions are taken by sequential RANSAC (eq. 3.1-3.3, each removing its voters); every
+near-orthogonal pair of them, every candidate with its best orthogonal partner, and the
+prediction itself seed an orthogonal triad, refined on all normals (Gauss-Newton). Each
+triad is scored by its support (planes orthogonal to one of its axes, eq. 3.2); of the
+triads inside the jump gate (uncertainty.mahalanobis2 <= gate_chi2) the best-supported is
+kept, so the prior disambiguates only as far as its covariance allows. With none inside
+the gate the best-supported of all is returned, for the gate to reject.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .params import VpParams
+from .rotation import order_rotation
+from .uncertainty import isotropic, mahalanobis2
+from .vanishing import dominant_direction, orthogonal_direction, refine_rotation
+
+
+def candidate_directions(normals: np.ndarray, params: VpParams, rng: np.random.Generator) -> list[np.ndarray]:
+    """Up to `triad_candidates` directions, each the most voted among the normals left by the previous."""
+    found, left = [], normals
+    for _ in range(params.triad_candidates):
+        v, inl = dominant_direction(
+            left, params.vp_threshold, params.vp_confidence, params.vp_inlier_ratio,
+            params.vp_max_iterations, params.min_normal_separation_deg, rng,
+        )
+        if v is None or inl.sum() < params.min_planes_per_direction:
+            break
+        found.append(v)
+        left = left[~inl]
+    return found
+
+
+def triad_seeds(normals: np.ndarray, candidates: list[np.ndarray], params: VpParams) -> list[np.ndarray]:
+    """(3, 3) orthonormal column triads: near-orthogonal candidate pairs, and each candidate with
+    its best orthogonal direction among the normals that do not vote for it."""
+    seeds = []
+    max_dot = math.sin(math.radians(params.max_orthogonality_error_deg))
+    for i, a in enumerate(candidates):
+        for b in candidates[i + 1:]:
+            if abs(float(a @ b)) < max_dot:
+                seeds.append(_orthonormal(a, b))
+        rest = normals[np.abs(normals @ a) >= params.vp_threshold]
+        b, _ = orthogonal_direction(rest, a, params.vp_threshold, params.min_normal_separation_deg)
+        if b is not None:
+            seeds.append(_orthonormal(a, b))
+    return seeds
+
+
+def _orthonormal(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Columns a, b made orthogonal to a, a x b."""
+    b = b - (b @ a) * a
+    b = b / np.linalg.norm(b)
+    return np.column_stack([a, b, np.cross(a, b)])
+
+
+def best_triad(
+    normals: np.ndarray, R_prior: np.ndarray, cov_prior: np.ndarray, params: VpParams, rng: np.random.Generator
+) -> np.ndarray | None:
+    """R_cam_world of the best-supported triad inside the gate (labelled after the prior), or None."""
+    seeds = [order_rotation(s, R_prior) for s in triad_seeds(normals, candidate_directions(normals, params, rng),
+                                                             params)]
+    seeds.append(R_prior)
+    cov = cov_prior + isotropic(params.attitude_sigma_floor_deg)
+    best, best_key = None, None
+    for seed in seeds:
+        R, labels = refine_rotation(normals, seed, params.vp_threshold, iterations=2)
+        inside = mahalanobis2(R, R_prior, cov) <= params.gate_chi2
+        key = (inside, int((labels >= 0).sum()))
+        if best_key is None or key > best_key:
+            best, best_key = R, key
+    return best if best_key[1] > 0 else None
