@@ -29,6 +29,7 @@ CONTRACT_TOPICS: dict[str, str] = {
     "/fisheye/image_raw": "sensor_msgs/msg/Image",
     "/fisheye/camera_info": "sensor_msgs/msg/CameraInfo",
     "/vp_attitude/pose": "geometry_msgs/msg/PoseStamped",
+    "/vp_attitude/pose_cov": "geometry_msgs/msg/PoseWithCovarianceStamped",
     "/vp_attitude/status": "diagnostic_msgs/msg/DiagnosticArray",
     "/vp_attitude/debug_image": "sensor_msgs/msg/Image",
     "/diagnostics": "diagnostic_msgs/msg/DiagnosticArray",

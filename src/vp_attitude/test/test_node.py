@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Odometry
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
@@ -17,7 +17,8 @@ from sensor_msgs.msg import CameraInfo, Image
 from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.mount import R_BASE_CAM
 from synthetic import camera_rotation, corridor_segments, render_lines
-from vp_attitude.node import QOS, VpAttitudeNode
+from fisheye_camera.ros import QOS
+from vp_attitude.node import VpAttitudeNode
 from vp_attitude.rotation import rotation_angle_deg
 
 MODEL = FisheyeModel.default()
@@ -39,6 +40,9 @@ class Harness:
         self.received: list[tuple[str, object]] = []
         self.peer.create_subscription(
             PoseStamped, "/vp_attitude/pose", lambda m: self.received.append(("pose", m)), QOS
+        )
+        self.peer.create_subscription(
+            PoseWithCovarianceStamped, "/vp_attitude/pose_cov", lambda m: self.received.append(("pose_cov", m)), QOS
         )
         self.peer.create_subscription(
             DiagnosticArray, "/vp_attitude/status", lambda m: self.received.append(("status", m)), QOS
@@ -63,18 +67,24 @@ class Harness:
             assert time.monotonic() < deadline, "timed out"
             self.executor.spin_once(timeout_sec=0.05)
 
-    def frame(self, sec: int, image: Image, info: bool = True, odom: bool = True) -> list[tuple[str, object]]:
+    def frame(
+        self, sec: int, image: Image, info: CameraInfo | bool = True, odom: Odometry | bool = True
+    ) -> list[tuple[str, object]]:
         """Send (CameraInfo, /odom,) image stamped sec; return what arrived up to its status."""
         stamp = rclpy.time.Time(seconds=sec).to_msg()
-        if info:
-            self.pub_info.publish(camera_info(stamp))
-        if odom:
-            self.pub_odom.publish(odometry(stamp))
+        if info is not False:
+            info = camera_info(stamp) if info is True else info
+            info.header.stamp = stamp
+            self.pub_info.publish(info)
+        if odom is not False:
+            odom = odometry(stamp) if odom is True else odom
+            odom.header.stamp = stamp
+            self.pub_odom.publish(odom)
         image.header.stamp = stamp
         start = len(self.received)
         self.pub_image.publish(image)
         self._wait(lambda: any(k == "status" and m.header.stamp == stamp for k, m in self.received[start:]))
-        return [(k, m) for k, m in self.received[start:] if k in ("pose", "status")]
+        return [(k, m) for k, m in self.received[start:] if k in ("pose", "pose_cov", "status")]
 
     def wait_for(self, kind: str):
         """The next message of a kind ("debug", "diag") after those already consumed."""
@@ -97,15 +107,19 @@ def camera_info(stamp) -> CameraInfo:
     return msg
 
 
-def odometry(stamp) -> Odometry:
-    """/odom with the true attitude plus a 3-degree yaw error."""
+def odometry(stamp, yaw_error_deg: float = 3.0, sigma_deg: float | None = None) -> Odometry:
+    """/odom with the true attitude plus a yaw error, declaring sigma_deg per axis (None: all zeros)."""
     R_world_base = (R_TRUE.T @ R_BASE_CAM.T)
-    R_world_base = Rotation.from_euler("z", 3.0, degrees=True).as_matrix() @ R_world_base
+    R_world_base = Rotation.from_euler("z", yaw_error_deg, degrees=True).as_matrix() @ R_world_base
     msg = Odometry()
     msg.header.stamp, msg.header.frame_id, msg.child_frame_id = stamp, "world", "base_link"
     q = Rotation.from_matrix(R_world_base).as_quat()
     o = msg.pose.pose.orientation
     o.x, o.y, o.z, o.w = (float(v) for v in q)
+    if sigma_deg is not None:
+        cov = np.zeros((6, 6))
+        cov[3:, 3:] = np.radians(sigma_deg) ** 2 * np.eye(3)
+        msg.pose.covariance = cov.ravel().tolist()
     return msg
 
 
@@ -130,45 +144,100 @@ def status_of(received) -> tuple[int, str, dict]:
     return s.level, s.message, {kv.key: kv.value for kv in s.values}
 
 
-def test_accepted_frame_pose_before_status(harness: Harness) -> None:
+def test_accepted_frame_pose_and_covariance_before_status(harness: Harness) -> None:
     rgb = np.repeat(GRAY[:, :, None], 3, axis=2)
     got = harness.frame(1, image_msg(rgb, "rgb8"))
-    assert [k for k, _ in got] == ["pose", "status"]
+    assert [k for k, _ in got] == ["pose", "pose_cov", "status"]
     pose = got[0][1]
     assert pose.header.stamp.sec == 1 and pose.header.frame_id == "fisheye_optical_frame"
     o = pose.pose.orientation
     R = Rotation.from_quat([o.x, o.y, o.z, o.w]).as_matrix()
     assert rotation_angle_deg(R, R_TRUE) < 0.5
     assert (pose.pose.position.x, pose.pose.position.y, pose.pose.position.z) == (0.0, 0.0, 0.0)
+    with_cov = got[1][1]
+    assert with_cov.header == pose.header and with_cov.pose.pose == pose.pose
+    cov = np.asarray(with_cov.pose.covariance).reshape(6, 6)
+    sigma_deg = np.degrees(np.sqrt(np.diag(cov)[3:]))
+    assert np.all(sigma_deg >= 0.2) and np.all(sigma_deg < 0.5)  # the floor, plus the refit's own
+    assert np.allclose(cov[3:, 3:], cov[3:, 3:].T) and np.linalg.eigvalsh(cov[3:, 3:])[0] > 0
+    assert np.all(np.diag(cov)[:3] == 1.0e6) and not cov[:3, 3:].any()
     level, message, values = status_of(got)
     assert level == DiagnosticStatus.OK and message == "accepted"
     assert int(values["planes"]) > 50 and sum(map(int, values["planes_per_direction"].split(","))) > 50
-    assert float(values["ms"]) > 0.0
+    assert float(values["ms"]) > 0.0 and 0.0 <= float(values["jump_chi2"]) < 16.27
+
+
+def bad_camera_info(case: str) -> CameraInfo:
+    """The contract's CameraInfo with one malformed field."""
+    msg = camera_info(None)
+    if case == "zero_size":
+        msg.width = msg.height = 0
+    elif case == "zero_k":
+        msg.k = [0.0] * 9
+    elif case == "negative_focal":
+        msg.k = [-v if i in (0, 4) else v for i, v in enumerate(msg.k)]
+    elif case == "nan_k":
+        msg.k = [float("nan")] + list(msg.k[1:])
+    elif case == "distortion_model":
+        msg.distortion_model = "plumb_bob"
+    return msg
+
+
+def bad_image(case: str) -> Image:
+    """A mono8 image of the contract's size with one malformed field."""
+    msg = image_msg(GRAY)
+    if case == "encoding":
+        msg.encoding = "rgba8"
+    elif case == "zero_size":
+        msg.width = msg.height = 0
+        msg.step, msg.data = 0, b""
+    elif case == "step":
+        msg.step = msg.width - 1
+    elif case == "buffer":
+        msg.data = msg.data[: len(msg.data) // 2]
+    return msg
 
 
 @pytest.mark.parametrize(
     "case, reason",
-    [
-        ("no_info", "no_camera_info"),
-        ("encoding", "bad_encoding"),
-        ("size", "size_mismatch"),
-        ("black", "black_image"),
-    ],
+    [("no_info", "no_camera_info"), ("size", "size_mismatch"), ("black", "black_image")]
+    + [(f"image_{c}", "bad_image") for c in ("encoding", "zero_size", "step", "buffer")]
+    + [(f"info_{c}", "bad_camera_info") for c in ("zero_size", "zero_k", "negative_focal", "nan_k", "distortion_model")],
 )
 def test_bad_input_warns_publishes_no_pose_and_keeps_running(harness: Harness, case: str, reason: str) -> None:
-    image = {
-        "no_info": image_msg(GRAY),
-        "encoding": image_msg(np.repeat(GRAY[:, :, None], 3, axis=2), "bgr8"),
-        "size": image_msg(GRAY[:240, :320]),
-        "black": image_msg(np.zeros_like(GRAY)),
-    }[case]
-    got = harness.frame(1, image, info=case != "no_info")
+    info: CameraInfo | bool = case != "no_info"
+    if case.startswith("info_"):
+        image, info = image_msg(GRAY), bad_camera_info(case[5:])
+    elif case.startswith("image_"):
+        image = bad_image(case[6:])
+    else:
+        image = {"no_info": image_msg(GRAY), "size": image_msg(GRAY[:240, :320]),
+                 "black": image_msg(np.zeros_like(GRAY))}[case]
+    got = harness.frame(1, image, info=info)
     assert [k for k, _ in got] == ["status"]
     level, message, _ = status_of(got)
     assert level == DiagnosticStatus.WARN and message == f"rejected: {reason}"
     got = harness.frame(2, image_msg(GRAY))
-    assert [k for k, _ in got] == ["pose", "status"]
+    assert [k for k, _ in got] == ["pose", "pose_cov", "status"]
     assert harness.node.counts[f"rejected_{reason}"] == 1 and harness.node.counts["accepted"] == 1
+
+
+@pytest.mark.parametrize("sigma_deg, yaw_error_deg, expected", [
+    (5.0, 15.0, "accepted"),     # 3 sigma off in yaw: inside the gate
+    (0.5, 15.0, "rejected: jump"),   # 30 sigma off: outside
+    (None, 6.0, "accepted"),     # no declared covariance: default 2 deg, 3 sigma
+    (None, 15.0, "rejected: jump"),  # no declared covariance: 7.5 default sigma
+])
+def test_first_frame_gated_by_the_declared_odom_covariance(
+    harness: Harness, sigma_deg: float | None, yaw_error_deg: float, expected: str
+) -> None:
+    stamp = rclpy.time.Time(seconds=1).to_msg()
+    got = harness.frame(1, image_msg(GRAY), odom=odometry(stamp, yaw_error_deg, sigma_deg))
+    level, message, values = status_of(got)
+    assert message == expected
+    chi2 = float(values["jump_chi2"])
+    sigma = sigma_deg or 2.0
+    assert chi2 == pytest.approx((yaw_error_deg / sigma) ** 2, rel=0.25)
 
 
 def test_parameters_change_at_run_time(harness: Harness) -> None:

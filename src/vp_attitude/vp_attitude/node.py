@@ -1,165 +1,141 @@
-"""vp_attitude_node: ROS wiring around the estimator core (topics: INTERFACES.md)."""
+"""vp_attitude_node: ROS wiring around the estimator core (topics: docs/INTERFACES.md)."""
 from __future__ import annotations
 
-import struct
-from collections import Counter, OrderedDict
+from collections import Counter
 
 import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import Pose, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException
-from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
 from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import CameraInfo, Image
 
-from fisheye_camera.camera import FisheyeModel
+from fisheye_camera import contract
+from fisheye_camera.contract import cdr_stamp_ns
+from fisheye_camera.mount import R_cam_world, mount_rotation
+from fisheye_camera.ros import QOS, declare_from_yaml, image_array, spin, stamp_ns
 
 from .estimator import REJECT_REASONS, VpResult, draw_debug, estimate_attitude, frame_rng
-from .params import NODE_NAME, VpParams, load_parameter_dict
-from .prediction import AttitudePredictor, camera_from_base
+from .pairing import Pairing, camera_model, estimator_image
+from .params import MOUNT_PARAMETER, NODE_NAME, PACKAGE, VpParams
+from .prediction import AttitudePredictor, OdomAttitude
+from .uncertainty import isotropic, odom_attitude_covariance
 
-QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
-INPUT_REASONS: tuple[str, ...] = ("no_camera_info", "bad_encoding", "bad_camera_info", "estimator_error")
-CHANNELS = {"rgb8": 3, "mono8": 1}
-KEEP_STAMPS = 64
+INPUT_REASONS: tuple[str, ...] = ("no_camera_info", "bad_camera_info", "bad_image", "estimator_error")
+"""Rejections before the estimator runs (or when it fails)."""
 CAMERA_INFO_WAIT_S = 0.5
-
-
-def stamp_ns(stamp) -> int:
-    """builtin_interfaces/Time as integer nanoseconds."""
-    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
-
-
-def lookup(buffer: OrderedDict, t_ns: int):
-    """The entry stamped t_ns, else the latest one (None if empty)."""
-    if t_ns in buffer:
-        return buffer[t_ns]
-    return next(reversed(buffer.values())) if buffer else None
-
-
-def remember(buffer: OrderedDict, t_ns: int, value) -> None:
-    """Insert and drop the oldest entries beyond KEEP_STAMPS."""
-    buffer[t_ns] = value
-    while len(buffer) > KEEP_STAMPS:
-        buffer.popitem(last=False)
-
-
-def image_array(msg: Image) -> np.ndarray:
-    """(H, W) or (H, W, 3) uint8 view of an rgb8/mono8 image (ValueError if malformed)."""
-    ch = CHANNELS[msg.encoding]
-    if msg.step < msg.width * ch or len(msg.data) < msg.step * msg.height:
-        raise ValueError(f"image data ({len(msg.data)} B, step {msg.step}) too short for {msg.width}x{msg.height}")
-    rows = np.frombuffer(msg.data, np.uint8, count=msg.step * msg.height).reshape(msg.height, msg.step)
-    img = rows[:, : msg.width * ch].reshape(msg.height, msg.width, ch)
-    return img[:, :, 0] if ch == 1 else img
+POSITION_VARIANCE_UNKNOWN = 1.0e6
+"""/vp_attitude/pose_cov's position variance, m^2: the node estimates no position."""
 
 
 class VpAttitudeNode(Node):
-    """Estimates R_cam_world for every image; publishes pose (accepted), status (always), debug, counters."""
+    """Estimates R_cam_world for every image; publishes pose and pose_cov (accepted), status
+    (always), debug, counters."""
 
     def __init__(self, **node_kwargs) -> None:
         super().__init__(NODE_NAME, **node_kwargs)
-        self.declare_parameters("", list(load_parameter_dict().items()))
-        self.params = VpParams.from_dict({n: self.get_parameter(n).value for n in load_parameter_dict()})
+        values = declare_from_yaml(self, PACKAGE)
+        self.R_base_cam = mount_rotation(values.pop(MOUNT_PARAMETER))
+        self.params = VpParams.from_dict(values)
         self.add_on_set_parameters_callback(self._on_set_parameters)
-        self.models: OrderedDict[int, FisheyeModel] = OrderedDict()
-        self.odom: OrderedDict[int, bytes] = OrderedDict()
-        self.predictor = AttitudePredictor()
+        self.pairing: Pairing[Image] = Pairing()
+        self.predictor = AttitudePredictor(self.R_base_cam)
         self.counts: Counter[str] = Counter()
-        self.pub_pose = self.create_publisher(PoseStamped, "/vp_attitude/pose", QOS)
-        self.pub_status = self.create_publisher(DiagnosticArray, "/vp_attitude/status", QOS)
-        self.pub_debug = self.create_publisher(Image, "/vp_attitude/debug_image", QOS)
-        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", QOS)
-        self.create_subscription(CameraInfo, "/fisheye/camera_info", self._on_camera_info, QOS)
-        self.create_subscription(Odometry, "/odom", self._on_odom, QOS, raw=True)
-        self.create_subscription(Image, "/fisheye/image_raw", self._on_image, QOS)
-        self.pending: Image | None = None
-        self.pending_timer = self.create_timer(CAMERA_INFO_WAIT_S, self._process_pending,
+        self.pub_pose = self.create_publisher(PoseStamped, contract.VP_POSE, QOS)
+        self.pub_pose_cov = self.create_publisher(PoseWithCovarianceStamped, contract.VP_POSE_COV, QOS)
+        self.pub_status = self.create_publisher(DiagnosticArray, contract.VP_STATUS, QOS)
+        self.pub_debug = self.create_publisher(Image, contract.VP_DEBUG_IMAGE, QOS)
+        self.pub_diag = self.create_publisher(DiagnosticArray, contract.DIAGNOSTICS, QOS)
+        self.create_subscription(CameraInfo, contract.CAMERA_INFO, self._on_camera_info, QOS)
+        self.create_subscription(Odometry, contract.ODOM, self._on_odom, QOS, raw=True)
+        self.create_subscription(Image, contract.IMAGE, self._on_image, QOS)
+        self.pending_timer = self.create_timer(CAMERA_INFO_WAIT_S, self._on_wait_over,
                                                clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.pending_timer.cancel()
 
     def _on_set_parameters(self, changed) -> SetParametersResult:
-        known = {n: p.value for p in changed if (n := p.name) in VpParams.__dataclass_fields__}
+        known = {p.name: p.value for p in changed if p.name in VpParams.__dataclass_fields__}
+        mount = [p.value for p in changed if p.name == MOUNT_PARAMETER]
         try:
-            self.params = self.params.replace(**known)
+            params = self.params.replace(**known)
+            R_base_cam = mount_rotation(mount[0]) if mount else self.R_base_cam
         except (TypeError, ValueError) as exc:
             return SetParametersResult(successful=False, reason=str(exc))
+        if mount:
+            self.R_base_cam, self.predictor = R_base_cam, AttitudePredictor(R_base_cam)
+        self.params = params
         return SetParametersResult(successful=True)
 
     def _on_camera_info(self, msg: CameraInfo) -> None:
         try:
-            model = FisheyeModel.from_camera_info(msg.width, msg.height, msg.k, msg.distortion_model, msg.d)
+            model = camera_model(msg.width, msg.height, msg.k, msg.distortion_model, msg.d)
         except ValueError as exc:
-            self.get_logger().warning(f"ignoring CameraInfo: {exc}")
-            self.counts["bad_camera_info"] += 1
-            return
-        t_ns = stamp_ns(msg.header.stamp)
-        remember(self.models, t_ns, model)
-        if self.pending is not None and stamp_ns(self.pending.header.stamp) == t_ns:
-            self._process_pending()
-
-    def _process_pending(self) -> None:
-        """The held image, with its own CameraInfo if it came, else the latest (or none)."""
-        msg, self.pending = self.pending, None
-        self.pending_timer.cancel()
-        self._estimate(msg)
+            self.get_logger().warning(f"invalid CameraInfo: {exc}")
+            model = str(exc)
+        self._run(self.pairing.camera_info(stamp_ns(msg.header.stamp), model))
 
     def _on_odom(self, raw: bytes) -> None:
         """Kept serialised (100 Hz): only the sample an image looks up is decoded."""
-        sec, nanosec = struct.unpack_from("<iI", raw, 4)
-        remember(self.odom, sec * 1_000_000_000 + nanosec, raw)
-
-    def _odom_attitude(self, t_ns: int) -> np.ndarray | None:
-        """/odom's attitude at t_ns (else the latest) composed with the camera mount."""
-        raw = lookup(self.odom, t_ns)
-        if raw is None:
-            return None
-        q = deserialize_message(raw, Odometry).pose.pose.orientation
-        return camera_from_base(Rotation.from_quat([q.x, q.y, q.z, q.w]).as_matrix())
+        self.pairing.odom.put(cdr_stamp_ns(raw), raw)
 
     def _on_image(self, msg: Image) -> None:
-        """Image and CameraInfo come on two topics in either order: an image whose CameraInfo has
-        not come yet waits for it (at most `CAMERA_INFO_WAIT_S`, or until the next image)."""
-        if self.pending is not None:
-            self._process_pending()
-        if stamp_ns(msg.header.stamp) in self.models:
-            return self._estimate(msg)
-        self.pending = msg
-        self.pending_timer.reset()
+        """An image whose CameraInfo has not come yet waits for it (at most `CAMERA_INFO_WAIT_S`,
+        or until the next image)."""
+        self._run(self.pairing.image(stamp_ns(msg.header.stamp), msg))
+        if self.pairing.waiting:
+            self.pending_timer.reset()
 
-    def _estimate(self, msg: Image) -> None:
-        t_ns = stamp_ns(msg.header.stamp)
-        model = lookup(self.models, t_ns)
+    def _on_wait_over(self) -> None:
+        self._run(self.pairing.release())
+
+    def _run(self, released: list[tuple[int, Image]]) -> None:
+        if not self.pairing.waiting:
+            self.pending_timer.cancel()
+        for t_ns, msg in released:
+            self._estimate(t_ns, msg)
+
+    def _odom_attitude(self, t_ns: int) -> OdomAttitude | None:
+        """/odom's attitude at t_ns (else the latest) with the camera mount, and its covariance."""
+        raw = self.pairing.odom.at(t_ns)
+        if raw is None:
+            return None
+        pose = deserialize_message(raw, Odometry).pose
+        q = pose.pose.orientation
+        return OdomAttitude(R_cam_world([q.x, q.y, q.z, q.w], self.R_base_cam),
+                            odom_attitude_covariance(pose.covariance))
+
+    def _estimate(self, t_ns: int, msg: Image) -> None:
+        model = self.pairing.cameras.at(t_ns)
         if model is None:
             return self._reject_input(msg, "no_camera_info", "no CameraInfo received yet")
-        if msg.encoding not in CHANNELS:
-            return self._reject_input(msg, "bad_encoding", f"encoding {msg.encoding!r}, expected rgb8 or mono8")
+        if isinstance(model, str):
+            return self._reject_input(msg, "bad_camera_info", f"its CameraInfo is invalid: {model}")
+        try:
+            image = image_array(msg)
+        except ValueError as exc:
+            return self._reject_input(msg, "bad_image", str(exc))
         if (msg.width, msg.height) != (model.width, model.height):
             return self._reject_input(
                 msg, "size_mismatch", f"image {msg.width}x{msg.height}, CameraInfo {model.width}x{model.height}"
             )
+        image = estimator_image(image, msg.encoding)
+        odom = self._odom_attitude(t_ns)
+        prior = self.predictor.predict(odom, isotropic(self.params.default_prior_sigma_deg))
         try:
-            image = image_array(msg)
-        except ValueError as exc:
-            return self._reject_input(msg, "size_mismatch", str(exc))
-        R_odom = self._odom_attitude(t_ns)
-        prior = self.predictor.predict(R_odom)
-        try:
-            result = estimate_attitude(image, model, prior, self.params, frame_rng(self.params.seed, t_ns))
+            result = estimate_attitude(image, model, prior.R_cam_world, self.params,
+                                       frame_rng(self.params.seed, t_ns), prior.cov_world)
         except (ValueError, np.linalg.LinAlgError) as exc:
             return self._reject_input(msg, "estimator_error", f"estimator failed: {exc}")
-        self.predictor.update(result.accepted, result.R_cam_world, R_odom, self.params.reinit_after_rejections)
+        self.predictor.update(result.as_prior(), odom, self.params.reinit_after_rejections)
         if result.reason == "black_image":
             self.get_logger().warning("all-black image: nothing to estimate from")
         if result.accepted:
-            self.pub_pose.publish(self._pose(msg, result.R_cam_world))
+            self._publish_pose(msg, result)
         self._publish_status(msg, result.reason, result)
         if self.pub_debug.get_subscription_count() > 0:
             self.pub_debug.publish(self._debug_image(msg, draw_debug(image, model, result)))
@@ -180,10 +156,11 @@ class VpAttitudeNode(Node):
             "ms": f"{result.ms if result else 0.0:.2f}",
         }
         if result is not None:
-            values |= {k: f"{getattr(result, k):.3f}" for k in ("fit_rms_deg", "orthogonality_deg", "jump_deg")}
+            values |= {k: f"{getattr(result, k):.3f}"
+                       for k in ("fit_rms_deg", "orthogonality_deg", "jump_deg", "jump_chi2")}
         status = DiagnosticStatus(
             level=DiagnosticStatus.OK if reason == "accepted" else DiagnosticStatus.WARN,
-            name=f"{NODE_NAME}: frame",
+            name=contract.VISION_FRAME_STATUS,
             message="accepted" if reason == "accepted" else f"rejected: {reason}",
             hardware_id=NODE_NAME,
             values=[KeyValue(key=k, value=v) for k, v in values.items()],
@@ -191,7 +168,7 @@ class VpAttitudeNode(Node):
         self.pub_status.publish(DiagnosticArray(header=msg.header, status=[status]))
         counters = DiagnosticStatus(
             level=DiagnosticStatus.OK,
-            name=f"{NODE_NAME}: counters",
+            name=contract.VISION_COUNTERS_STATUS,
             message=f"{self.counts['accepted']} accepted, {self.counts['rejected']} rejected",
             hardware_id=NODE_NAME,
             values=[
@@ -201,13 +178,19 @@ class VpAttitudeNode(Node):
         )
         self.pub_diag.publish(DiagnosticArray(header=msg.header, status=[counters]))
 
-    @staticmethod
-    def _pose(msg: Image, R_cam_world: np.ndarray) -> PoseStamped:
-        pose = PoseStamped(header=msg.header)
-        x, y, z, w = Rotation.from_matrix(R_cam_world).as_quat()
-        pose.pose.orientation.x, pose.pose.orientation.y, pose.pose.orientation.z, pose.pose.orientation.w = (
-            float(x), float(y), float(z), float(w))
-        return pose
+    def _publish_pose(self, msg: Image, result: VpResult) -> None:
+        """/vp_attitude/pose, then /vp_attitude/pose_cov (orientation block: the refit's covariance)."""
+        pose = Pose()
+        o = pose.orientation
+        o.x, o.y, o.z, o.w = (float(v) for v in Rotation.from_matrix(result.R_cam_world).as_quat())
+        self.pub_pose.publish(PoseStamped(header=msg.header, pose=pose))
+        with_cov = PoseWithCovarianceStamped(header=msg.header)
+        with_cov.pose.pose = pose
+        cov = np.zeros((6, 6))
+        cov[:3, :3] = POSITION_VARIANCE_UNKNOWN * np.eye(3)
+        cov[3:, 3:] = result.cov_cam
+        with_cov.pose.covariance = cov.ravel().tolist()
+        self.pub_pose_cov.publish(with_cov)
 
     @staticmethod
     def _debug_image(msg: Image, rgb: np.ndarray) -> Image:
@@ -220,14 +203,4 @@ class VpAttitudeNode(Node):
 def main(args: list[str] | None = None) -> None:
     """Console entry point."""
     rclpy.init(args=args)
-    node = VpAttitudeNode()
-    try:
-        executor = EventsExecutor()  # why not rclpy.spin: see the README, 'CPU per message'
-        executor.add_node(node)
-        while rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    spin(VpAttitudeNode())
