@@ -1,14 +1,19 @@
-"""Accuracy of the vp_attitude estimator on flight-like fisheye renders (issue 4 targets).
+"""Accuracy of vp_attitude_node on flight-like fisheye renders, through the node's topics.
 
 Poses: height 0.8-2.2 m, roll and pitch within +-12 deg, any yaw, anywhere in the
 corridors with 0.35 m wall clearance, a third of them within 4 m of the turn. Each frame
-is rendered with fisheye_render's Renderer (the render_node's defaults) and estimated with
-a prior = truth tilted by Gaussian noise (--prior-noise-deg per axis; in flight the prior is the
-previous estimate carried forward by /odom, good to a few tenths of a degree).
-Failure = rejected, or error > 5 deg. Prints per-scene and overall figures.
+is rendered with fisheye_render's Renderer (the render_node's defaults) and sent to a
+vp_attitude_node in this process as /fisheye/camera_info, /odom and /fisheye/image_raw,
+stamped one vision period apart; /vp_attitude/pose and /vp_attitude/status are read back.
+/odom's attitude is the truth rotated (about the world's axes) by white noise of
+--prior-noise-deg per axis, redrawn every frame, plus a drift of --prior-drift-deg-per-min
+about a fixed random axis; its covariance declares both (sigma^2 = noise^2 + drift angle^2
+per axis; all zeros, "no covariance", when both are 0). The node's prior is its own chain:
+the previous estimate carried by /odom's relative rotation.
+Failure = rejected, or error > 5 deg. Prints per-scene and overall figures for each method.
 
     source scripts/env.sh
-    python benchmarks/eval_vp.py --scenes two_corridors,straight_70m --frames 100 --seed 1
+    python benchmarks/eval_vp.py --scenes two_corridors,straight_70m --frames 80 --prior-noise-deg 5
     python benchmarks/eval_vp.py --save DIR ...     # also keep PNGs + frames.json
     python benchmarks/eval_vp.py --load DIR [--set vp_threshold=0.12 ...]   # re-evaluate a saved set
 """
@@ -16,18 +21,29 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import time
 from pathlib import Path
 
 import cv2
 import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.parameter import Parameter
 from scipy.spatial.transform import Rotation
+from sensor_msgs.msg import CameraInfo, Image
 
+from corridor_world.scene import Scene, load_scene
+from fisheye_camera import contract
 from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.mount import R_BASE_CAM
+from fisheye_camera.ros import QOS, set_stamp, stamp_ns, yaml_defaults
 from fisheye_render.renderer import Renderer, render_with_retry
-from corridor_world.scene import Scene, load_scene
-from vp_attitude.estimator import estimate_attitude, frame_rng
-from vp_attitude.params import VpParams
+from vp_attitude.node import VpAttitudeNode
+from vp_attitude.params import METHODS, VpParams
 from vp_attitude.rotation import rotation_angle_deg
 
 FAIL_DEG = 5.0
@@ -94,16 +110,113 @@ def load_set(folder: Path) -> tuple[FisheyeModel, list[dict]]:
     return model, meta["frames"]
 
 
-def evaluate(records: list[dict], model: FisheyeModel, params: VpParams, prior_noise_deg: float, seed: int) -> dict:
-    """Per-frame errors and outcomes; prints a summary per scene and overall."""
-    rng = np.random.default_rng(seed)
+class NodeDriver:
+    """A vp_attitude_node and a peer that feeds it frames and waits for each frame's status."""
+
+    def __init__(self, overrides: dict) -> None:
+        self.ctx = rclpy.Context()
+        rclpy.init(context=self.ctx)
+        self.node = VpAttitudeNode(context=self.ctx, parameter_overrides=[Parameter(k, value=v)
+                                                                          for k, v in overrides.items()])
+        self.peer = rclpy.create_node("eval_vp_peer", context=self.ctx)
+        self.pubs = {t: self.peer.create_publisher(m, t, QOS) for t, m in (
+            (contract.CAMERA_INFO, CameraInfo), (contract.ODOM, Odometry), (contract.IMAGE, Image))}
+        self.poses: dict[int, PoseStamped] = {}
+        self.statuses: dict[int, dict] = {}
+        self.peer.create_subscription(PoseStamped, contract.VP_POSE,
+                                      lambda m: self.poses.update({stamp_ns(m.header.stamp): m}), QOS)
+        self.peer.create_subscription(DiagnosticArray, contract.VP_STATUS, self._on_status, QOS)
+        self.executor = SingleThreadedExecutor(context=self.ctx)
+        for n in (self.node, self.peer):
+            self.executor.add_node(n)
+        self._spin_until(lambda: all(p.get_subscription_count() > 0 for p in self.pubs.values()), 20.0)
+
+    def _on_status(self, msg: DiagnosticArray) -> None:
+        s = msg.status[0]
+        self.statuses[stamp_ns(msg.header.stamp)] = {"message": s.message, **{kv.key: kv.value for kv in s.values}}
+
+    def _spin_until(self, done, timeout_s: float) -> None:
+        deadline = time.monotonic() + timeout_s
+        while not done():
+            if time.monotonic() > deadline:
+                raise TimeoutError("vp_attitude_node did not answer")
+            self.executor.spin_once(timeout_sec=0.05)
+
+    def frame(self, t_ns: int, info: CameraInfo, odom: Odometry, image: Image) -> tuple[dict, PoseStamped | None]:
+        for msg in (info, odom, image):
+            set_stamp(msg.header.stamp, t_ns)
+        self.pubs[contract.CAMERA_INFO].publish(info)
+        self.pubs[contract.ODOM].publish(odom)
+        self.pubs[contract.IMAGE].publish(image)
+        self._spin_until(lambda: t_ns in self.statuses, 30.0)
+        self._spin_until(lambda: self.statuses[t_ns]["message"] != "accepted" or t_ns in self.poses, 5.0)
+        return self.statuses[t_ns], self.poses.get(t_ns)
+
+    def close(self) -> None:
+        self.executor.shutdown()
+        self.node.destroy_node()
+        self.peer.destroy_node()
+        rclpy.shutdown(context=self.ctx)
+
+
+def odometry(R_cam_world: np.ndarray, error_rotvec: np.ndarray, sigma_rad: float) -> Odometry:
+    """/odom whose attitude is the truth rotated by error_rotvec about the world's axes."""
+    R_world_base = Rotation.from_rotvec(error_rotvec).as_matrix() @ R_cam_world.T @ R_BASE_CAM.T
+    msg = Odometry()
+    msg.header.frame_id, msg.child_frame_id = "world", "base_link"
+    o = msg.pose.pose.orientation
+    o.x, o.y, o.z, o.w = (float(v) for v in Rotation.from_matrix(R_world_base).as_quat())
+    cov = np.zeros((6, 6))
+    cov[3:, 3:] = sigma_rad**2 * np.eye(3)
+    msg.pose.covariance = cov.ravel().tolist()
+    return msg
+
+
+def image_message(rgb: np.ndarray) -> Image:
+    msg = Image(height=rgb.shape[0], width=rgb.shape[1], encoding="rgb8", step=rgb.shape[1] * 3)
+    msg.header.frame_id = "fisheye_optical_frame"
+    msg.data = np.ascontiguousarray(rgb).tobytes()
+    return msg
+
+
+def camera_info_message(model: FisheyeModel) -> CameraInfo:
+    f = model.camera_info_fields()
+    msg = CameraInfo(width=f["width"], height=f["height"], distortion_model=f["distortion_model"])
+    msg.d, msg.k, msg.r, msg.p = f["d"], f["k"], f["r"], f["p"]
+    msg.header.frame_id = "fisheye_optical_frame"
+    return msg
+
+
+def run_node(records: list[dict], model: FisheyeModel, overrides: dict, args: argparse.Namespace) -> list[tuple]:
+    """(scene, file, accepted, reason, error_deg, planes_per_direction, ms) per frame, in order."""
+    rng = np.random.default_rng(args.seed)
+    axis = rng.standard_normal(3)
+    axis /= np.linalg.norm(axis)
+    period_ns = contract.period_ns(args.period_s)
+    driver = NodeDriver(overrides)
     rows = []
-    for k, rec in enumerate(records):
-        R = np.asarray(rec["R_cam_world"]).reshape(3, 3)
-        prior = Rotation.from_rotvec(np.radians(prior_noise_deg) * rng.standard_normal(3)).as_matrix() @ R
-        res = estimate_attitude(rec["rgb"], model, prior, params, frame_rng(params.seed, k))
-        err = rotation_angle_deg(res.R_cam_world, R) if res.R_cam_world is not None else float("nan")
-        rows.append((rec["scene"], rec["file"], res.accepted, res.reason, err, res.planes_per_direction, res.ms))
+    try:
+        for k, rec in enumerate(records):
+            t_ns = (k + 1) * period_ns
+            R = np.asarray(rec["R_cam_world"]).reshape(3, 3)
+            drift = np.radians(args.prior_drift_deg_per_min) * t_ns / 60e9
+            error = np.radians(args.prior_noise_deg) * rng.standard_normal(3) + drift * axis
+            sigma = float(np.hypot(np.radians(args.prior_noise_deg), drift))
+            status, pose = driver.frame(t_ns, camera_info_message(model), odometry(R, error, sigma),
+                                        image_message(rec["rgb"]))
+            err = float("nan")
+            if pose is not None:
+                q = pose.pose.orientation
+                err = rotation_angle_deg(Rotation.from_quat([q.x, q.y, q.z, q.w]).as_matrix(), R)
+            rows.append((rec["scene"], rec["file"], pose is not None, status["message"], err,
+                         status.get("planes_per_direction"), float(status["ms"])))
+    finally:
+        driver.close()
+    return rows
+
+
+def summarise(method: str, rows: list[tuple]) -> dict:
+    """Per-scene and overall figures; prints one line each, and the failures."""
     summary = {}
     for name in sorted({r[0] for r in rows}) + ["all"]:
         sel = [r for r in rows if name in ("all", r[0])]
@@ -117,8 +230,8 @@ def evaluate(records: list[dict], model: FisheyeModel, params: VpParams, prior_n
             p99_deg=float(np.percentile(ok, 99)) if ok.size else float("nan"),
             ms_median=float(np.median([r[6] for r in sel])),
         )
-        print(f"{name:>16}: frames {s['frames']} failures {s['failures']} ({s['failure_pct']:.1f} %) "
-              f"median {s['median_deg']:.3f} deg p99 {s['p99_deg']:.3f} deg ms {s['ms_median']:.1f}")
+        print(f"| {method} | {name} | {s['frames']} | {s['failures']} ({s['failure_pct']:.1f} %) | "
+              f"{s['median_deg']:.3f} | {s['p99_deg']:.3f} | {s['ms_median']:.1f} |")
         if name == "all":
             for r in fails:
                 print(f"    fail {r[1]}: {r[3]} error {r[4]:.2f} deg planes/direction {r[5]}")
@@ -131,14 +244,21 @@ def main() -> None:
     ap.add_argument("--frames", type=int, default=50, help="frames per scene")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--size", nargs=2, type=int, default=[640, 480], metavar=("W", "H"), help="image size to render")
-    ap.add_argument("--prior-noise-deg", type=float, default=1.0)
+    ap.add_argument("--prior-noise-deg", type=float, default=1.0, help="/odom attitude white noise, sigma per axis")
+    ap.add_argument("--prior-drift-deg-per-min", type=float, default=0.0, help="/odom attitude drift rate")
+    ap.add_argument("--period-s", type=float, default=yaml_defaults("quad_dynamics", "dynamics_node")["vision_period_s"],
+                    help="sim time between frames (default: the vision period)")
+    ap.add_argument("--methods", default=",".join(METHODS), help=f"comma-separated, of {METHODS}")
     ap.add_argument("--tilt-deg", type=float, default=12.0, help="roll and pitch uniform within +-this (stress: 20)")
     ap.add_argument("--heights", nargs=2, type=float, default=[0.8, 2.2], metavar=("MIN", "MAX"))
     ap.add_argument("--save", type=Path, help="write the renders and frames.json here")
     ap.add_argument("--load", type=Path, help="evaluate a saved set instead of rendering")
-    ap.add_argument("--set", nargs="*", default=[], metavar="NAME=VALUE", help="estimator parameter overrides")
+    ap.add_argument("--set", nargs="*", default=[], metavar="NAME=VALUE", help="node parameter overrides")
+    ap.add_argument("--json", type=Path, help="write the summaries here")
     args = ap.parse_args()
-    params = VpParams.load().replace(**dict(kv.split("=", 1) for kv in args.set))
+    overrides = dict(kv.split("=", 1) for kv in args.set)
+    typed = VpParams.load().replace(**overrides)
+    overrides = {k: getattr(typed, k) for k in overrides}
     if args.load is not None:
         model, records = load_set(args.load)
     else:
@@ -149,7 +269,13 @@ def main() -> None:
             args.scenes.split(","), args.frames, args.seed, model, args.save,
             tilt_deg=args.tilt_deg, heights=tuple(args.heights),
         )
-    evaluate(records, model, params, args.prior_noise_deg, args.seed)
+    print(f"prior noise {args.prior_noise_deg} deg/axis, drift {args.prior_drift_deg_per_min} deg/min, "
+          f"period {args.period_s} s, load {os.getloadavg()[0]:.1f}")
+    print("| method | set | frames | failures | median deg | p99 deg | ms median |\n|---|---|---|---|---|---|---|")
+    summaries = {m: summarise(m, run_node(records, model, {**overrides, "method": m}, args))
+                 for m in args.methods.split(",")}
+    if args.json is not None:
+        args.json.write_text(json.dumps(summaries, indent=1))
 
 
 if __name__ == "__main__":

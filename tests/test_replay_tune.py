@@ -22,12 +22,18 @@ QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=D
 
 
 def test_tuner_finds_the_middle_band(tmp_path, capsys):
-    assert main([str(FIXTURE), "--json", str(tmp_path / "t.json"), "--plot", str(tmp_path / "t.png"), "--jobs", "2"]) == 0
+    """The seed's sequential scheme (§3.2) over the default vp_threshold grid."""
+    thresholds = "0.0005,0.05,0.1,0.15,0.22,0.3,0.6"
+    assert main([str(FIXTURE), "--set", f"vp_threshold={thresholds}", "--set", "method=sequential",
+                 "--json", str(tmp_path / "t.json"), "--plot", str(tmp_path / "t.png"), "--jobs", "2"]) == 0
     out = json.loads((tmp_path / "t.json").read_text())
     rows = {r["params"]["vp_threshold"]: r for r in out["rows"]}
     assert sorted(rows) == [0.0005, 0.05, 0.1, 0.15, 0.22, 0.3, 0.6]
     frames = len(load_frames(FIXTURE))
-    assert all(r["frames"] == frames and 0 <= r["accepted"] <= frames for r in rows.values())
+    assert all(r["frames"] == frames for r in rows.values())
+    # accepted frames = frames - rejected ones; failures also count accepted ones > 5 deg off
+    assert all(r["failure_rate"] >= 1.0 - r["accepted"] / frames - 1e-12 for r in rows.values())
+    assert rows[0.0005]["accepted"] < frames // 2                # too small: too few lines per direction
     best = out["best"]["params"]["vp_threshold"]
     assert 0.05 <= best <= 0.3
     lowest = rows[best]["failure_rate"]
@@ -42,10 +48,15 @@ def test_tuner_finds_the_middle_band(tmp_path, capsys):
 
 
 def test_tuner_grid_over_two_parameters(tmp_path):
-    assert main([str(FIXTURE), "--set", "vp_threshold=0.05,0.1", "--set", "min_planes_per_direction=2,3",
+    """vp_threshold x method: the triad search holds where the sequential scheme loses frames."""
+    assert main([str(FIXTURE), "--set", "vp_threshold=0.1,0.6", "--set", "method=triads,sequential",
                  "--json", str(tmp_path / "t.json"), "--jobs", "1"]) == 0
     rows = json.loads((tmp_path / "t.json").read_text())["rows"]
-    assert [tuple(r["params"].values()) for r in rows] == [(0.05, 2), (0.05, 3), (0.1, 2), (0.1, 3)]
+    assert [tuple(r["params"].values()) for r in rows] == [
+        (0.1, "triads"), (0.1, "sequential"), (0.6, "triads"), (0.6, "sequential")]
+    frames = rows[0]["frames"]
+    assert rows[0]["accepted"] == rows[2]["accepted"] == frames and rows[2]["failure_rate"] == 0.0
+    assert rows[3]["failure_rate"] > 0.3
 
 
 def bag_with(tmp_path, topics):

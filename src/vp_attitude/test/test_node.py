@@ -158,7 +158,7 @@ def test_accepted_frame_pose_and_covariance_before_status(harness: Harness) -> N
     assert with_cov.header == pose.header and with_cov.pose.pose == pose.pose
     cov = np.asarray(with_cov.pose.covariance).reshape(6, 6)
     sigma_deg = np.degrees(np.sqrt(np.diag(cov)[3:]))
-    assert np.all(sigma_deg >= 0.2) and np.all(sigma_deg < 0.5)  # the floor, plus the refit's own
+    assert np.all(sigma_deg >= 0.19) and np.all(sigma_deg < 0.5)  # the floor (0.5 px), plus the refit's own
     assert np.allclose(cov[3:, 3:], cov[3:, 3:].T) and np.linalg.eigvalsh(cov[3:, 3:])[0] > 0
     assert np.all(np.diag(cov)[:3] == 1.0e6) and not cov[:3, 3:].any()
     level, message, values = status_of(got)

@@ -21,6 +21,15 @@ def test_image_waits_for_its_camera_info_in_either_order() -> None:
     assert pairing.cameras.at(4) is MODEL                                 # latest info for a stamp never seen
 
 
+def test_image_waits_for_its_odom_sample_once_odom_was_heard() -> None:
+    pairing: Pairing[str] = Pairing(keep=8)
+    pairing.camera_info(5, MODEL)
+    pairing.odometry(3, b"o3")
+    assert pairing.image(5, "a") == [] and pairing.waiting                 # /odom only up to 3
+    assert pairing.odometry(4, b"o4") == [] and pairing.odometry(6, b"o6") == [(5, "a")]
+    assert pairing.odom.at(5) == b"o6" and pairing.odom.at(4) == b"o4"
+
+
 def test_stamp_buffer_keeps_the_last_stamps() -> None:
     buf: StampBuffer[int] = StampBuffer(keep=3)
     assert buf.at(0) is None

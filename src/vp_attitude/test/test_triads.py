@@ -24,8 +24,9 @@ def family(direction_world: np.ndarray, count: int, rng: np.random.Generator, no
 
 
 def evidence(normals: np.ndarray) -> VpResult:
+    """line_planes' output for these normals, from a 640x480 image (0.386 deg per pixel)."""
     return VpResult(accepted=False, reason="planes", planes=len(normals), plane_normals=normals,
-                    plane_labels=np.full(len(normals), -1, np.int64))
+                    plane_labels=np.full(len(normals), -1, np.int64), pixel_deg=0.386)
 
 
 def distractor_scene(rng: np.random.Generator, yaw_deg: float = 35.0) -> np.ndarray:
@@ -83,7 +84,7 @@ def test_a_prior_three_sigma_off_is_accepted_and_a_wrong_triad_outside_the_gate_
 def test_refit_covariance_matches_the_scatter_of_repeated_fits() -> None:
     """Monte Carlo: 300 fits with 0.3 deg normal noise and floor 0; the predicted per-axis sigma
     is within 20 % of the observed one."""
-    params = PARAMS.replace(attitude_sigma_floor_deg=0.0)
+    params = PARAMS.replace(attitude_sigma_floor_px=0.0)
     errors, predicted = [], []
     for k in range(300):
         rng = np.random.default_rng(100 + k)

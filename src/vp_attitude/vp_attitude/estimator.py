@@ -67,6 +67,7 @@ class VpResult:
     orthogonality_deg: float = math.nan
     jump_deg: float = math.nan
     jump_chi2: float = math.nan                   # squared Mahalanobis distance to the prediction
+    pixel_deg: float = 0.0                        # angle of one pixel at the image centre (1/f)
     ms: float = 0.0
 
     def as_prior(self) -> Prior | None:
@@ -127,6 +128,7 @@ def line_planes(image: np.ndarray, model: FisheyeModel, params: VpParams, rng: n
         plane_support=planes.support,
         edge_pixels=edges.pixels,
         edge_plane=planes.point_plane,
+        pixel_deg=math.degrees(1.0 / model.f),
         ms=1e3 * (time.perf_counter() - t0),
     )
 
@@ -151,12 +153,13 @@ def attitude_from_planes(
     normals = evidence.plane_normals
     if len(normals) < 2 * params.min_planes_per_direction:
         return done("few_planes")
-    R = _directions(normals, R_cam_world_prior, cov_prior, params, rng)
+    floor_deg = params.attitude_sigma_floor_px * evidence.pixel_deg
+    R = _directions(normals, R_cam_world_prior, cov_prior + isotropic(floor_deg), params, rng)
     if R is None:
         return done("no_directions")
     R, _ = refine_rotation(normals, R, params.vp_threshold, iterations=2)
     R, labels = refine_rotation(normals, R, params.refine_threshold)
-    found = _fit_figures(normals, labels, R, R_cam_world_prior, cov_prior, params)
+    found = _fit_figures(normals, labels, R, R_cam_world_prior, cov_prior, params, floor_deg)
     if sorted(found["planes_per_direction"])[1] < params.min_planes_per_direction:
         return done("weak_directions", **found)
     if found["orthogonality_deg"] > params.max_orthogonality_error_deg:
@@ -169,11 +172,11 @@ def attitude_from_planes(
 
 
 def _directions(
-    normals: np.ndarray, R_prior: np.ndarray, cov_prior: np.ndarray, params: VpParams, rng: np.random.Generator
+    normals: np.ndarray, R_prior: np.ndarray, cov_gate: np.ndarray, params: VpParams, rng: np.random.Generator
 ) -> np.ndarray | None:
     """R_cam_world seed from the vanishing directions: the best triad, or the seed's sequential scheme."""
     if params.method == "triads":
-        return best_triad(normals, R_prior, cov_prior, params, rng)
+        return best_triad(normals, R_prior, cov_gate, params, rng)
     directions = three_directions(
         normals,
         params.vp_threshold,
@@ -188,14 +191,13 @@ def _directions(
 
 def _fit_figures(
     normals: np.ndarray, labels: np.ndarray, R: np.ndarray, R_prior: np.ndarray, cov_prior: np.ndarray,
-    params: VpParams,
+    params: VpParams, floor_deg: float,
 ) -> dict:
     """The refit's labels, support, residual, orthogonality, covariance and jump, as VpResult fields."""
     used = labels >= 0
     residual = np.einsum("ij,ij->i", normals[used], R[:, labels[used]].T)
-    cov_cam = refit_covariance(normals, labels, R, params.attitude_sigma_floor_deg)
-    cov_jump = cov_prior + (isotropic(params.attitude_sigma_floor_deg) if cov_cam is None
-                            else camera_to_world(cov_cam, R))
+    cov_cam = refit_covariance(normals, labels, R, floor_deg)
+    cov_jump = cov_prior + (isotropic(floor_deg) if cov_cam is None else camera_to_world(cov_cam, R))
     return dict(
         R_cam_world=R,
         cov_cam=cov_cam,

@@ -28,7 +28,7 @@ from .uncertainty import isotropic, odom_attitude_covariance
 
 INPUT_REASONS: tuple[str, ...] = ("no_camera_info", "bad_camera_info", "bad_image", "estimator_error")
 """Rejections before the estimator runs (or when it fails)."""
-CAMERA_INFO_WAIT_S = 0.5
+INPUT_WAIT_S = 0.5
 POSITION_VARIANCE_UNKNOWN = 1.0e6
 """/vp_attitude/pose_cov's position variance, m^2: the node estimates no position."""
 
@@ -54,7 +54,7 @@ class VpAttitudeNode(Node):
         self.create_subscription(CameraInfo, contract.CAMERA_INFO, self._on_camera_info, QOS)
         self.create_subscription(Odometry, contract.ODOM, self._on_odom, QOS, raw=True)
         self.create_subscription(Image, contract.IMAGE, self._on_image, QOS)
-        self.pending_timer = self.create_timer(CAMERA_INFO_WAIT_S, self._on_wait_over,
+        self.pending_timer = self.create_timer(INPUT_WAIT_S, self._on_wait_over,
                                                clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.pending_timer.cancel()
 
@@ -80,12 +80,13 @@ class VpAttitudeNode(Node):
         self._run(self.pairing.camera_info(stamp_ns(msg.header.stamp), model))
 
     def _on_odom(self, raw: bytes) -> None:
-        """Kept serialised (100 Hz): only the sample an image looks up is decoded."""
-        self.pairing.odom.put(cdr_stamp_ns(raw), raw)
+        """Kept serialised (100 Hz): only the sample an image looks up is decoded. The held image
+        may be waiting for it."""
+        self._run(self.pairing.odometry(cdr_stamp_ns(raw), raw))
 
     def _on_image(self, msg: Image) -> None:
-        """An image whose CameraInfo has not come yet waits for it (at most `CAMERA_INFO_WAIT_S`,
-        or until the next image)."""
+        """An image whose CameraInfo or /odom sample has not come yet waits for it (at most
+        `INPUT_WAIT_S`, or until the next image)."""
         self._run(self.pairing.image(stamp_ns(msg.header.stamp), msg))
         if self.pairing.waiting:
             self.pending_timer.reset()

@@ -1,9 +1,10 @@
 """Image / CameraInfo / odometry pairing by stamp, and CameraInfo validation (no ROS).
 
-The image and its CameraInfo come on two topics in either order; /odom at 100 Hz. The node
+The image, its CameraInfo and /odom (100 Hz) come on three topics in any order. The node
 hands every message to `Pairing` and estimates whatever it returns: an image whose
-CameraInfo has arrived, or one that waited and is released (by its CameraInfo, by the
-next image, or by the node's timer). Each buffer keeps the last `keep` stamps.
+CameraInfo has arrived and whose /odom sample is in (once /odom has been heard, a sample
+stamped at or after the image), or one that waited and is released (by the missing
+message, by the next image, or by the node's timer). Each buffer keeps the last `keep` stamps.
 """
 from __future__ import annotations
 
@@ -54,6 +55,10 @@ class StampBuffer(Generic[T]):
     def has(self, t_ns: int) -> bool:
         return t_ns in self._items
 
+    def reaches(self, t_ns: int) -> bool:
+        """Empty, or holding a stamp at or after t_ns (nothing earlier is still to come)."""
+        return not self._items or next(reversed(self._items)) >= t_ns
+
     def at(self, t_ns: int) -> T | None:
         """The value stamped t_ns, else the latest one (None if empty)."""
         if t_ns in self._items:
@@ -74,21 +79,30 @@ class Pairing(Generic[Img]):
         """An image is held for its CameraInfo."""
         return self._pending is not None
 
+    def _ready(self, t_ns: int) -> bool:
+        return self.cameras.has(t_ns) and self.odom.reaches(t_ns)
+
     def camera_info(self, t_ns: int, model: FisheyeModel | str) -> list[tuple[int, Img]]:
-        """Record a CameraInfo; release the held image if it has this stamp."""
+        """Record a CameraInfo; release the held image if it is now complete."""
         self.cameras.put(t_ns, model)
-        if self._pending is not None and self._pending[0] == t_ns:
-            return self.release()
-        return []
+        return self._release_if_ready()
+
+    def odometry(self, t_ns: int, raw: bytes) -> list[tuple[int, Img]]:
+        """Record an /odom sample (serialised); release the held image if it is now complete."""
+        self.odom.put(t_ns, raw)
+        return self._release_if_ready()
 
     def image(self, t_ns: int, image: Img) -> list[tuple[int, Img]]:
         """Record an image: the held one is released first; this one is released at once if its
-        CameraInfo is known, else held."""
+        CameraInfo and /odom sample are in, else held."""
         out = self.release()
-        if self.cameras.has(t_ns):
+        if self._ready(t_ns):
             return out + [(t_ns, image)]
         self._pending = (t_ns, image)
         return out
+
+    def _release_if_ready(self) -> list[tuple[int, Img]]:
+        return self.release() if self._pending is not None and self._ready(self._pending[0]) else []
 
     def release(self) -> list[tuple[int, Img]]:
         """The held image, if any (it takes the latest CameraInfo when its own never came)."""

@@ -67,7 +67,7 @@ class VpParams:
     min_planes_per_direction: int
     max_orthogonality_error_deg: float
     max_fit_rms_deg: float
-    attitude_sigma_floor_deg: float
+    attitude_sigma_floor_px: float
     gate_chi2: float
     default_prior_sigma_deg: float
     reinit_after_rejections: int

@@ -16,10 +16,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from .params import VpParams
 from .rotation import order_rotation
-from .uncertainty import isotropic, mahalanobis2
 from .vanishing import dominant_direction, orthogonal_direction, refine_rotation
 
 
@@ -62,18 +62,19 @@ def _orthonormal(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def best_triad(
-    normals: np.ndarray, R_prior: np.ndarray, cov_prior: np.ndarray, params: VpParams, rng: np.random.Generator
+    normals: np.ndarray, R_prior: np.ndarray, cov_gate: np.ndarray, params: VpParams, rng: np.random.Generator
 ) -> np.ndarray | None:
-    """R_cam_world of the best-supported triad inside the gate (labelled after the prior), or None."""
+    """R_cam_world of the best-supported triad inside the gate (labelled after the prior), or None.
+    `cov_gate`: the prior's covariance plus the estimate's (world axes, rad^2).
+
+    The candidate triads are scored as they are; the prediction is refined first (it may be
+    several degrees off), the winner is refined by the caller."""
     seeds = [order_rotation(s, R_prior) for s in triad_seeds(normals, candidate_directions(normals, params, rng),
                                                              params)]
-    seeds.append(R_prior)
-    cov = cov_prior + isotropic(params.attitude_sigma_floor_deg)
-    best, best_key = None, None
-    for seed in seeds:
-        R, labels = refine_rotation(normals, seed, params.vp_threshold, iterations=2)
-        inside = mahalanobis2(R, R_prior, cov) <= params.gate_chi2
-        key = (inside, int((labels >= 0).sum()))
-        if best_key is None or key > best_key:
-            best, best_key = R, key
-    return best if best_key[1] > 0 else None
+    seeds.append(refine_rotation(normals, R_prior, params.vp_threshold, iterations=2)[0])
+    R = np.stack(seeds)
+    support = (np.abs(np.einsum("nj,sjk->snk", normals, R)).min(axis=2) < params.vp_threshold).sum(axis=1)
+    e = Rotation.from_matrix(np.einsum("ji,sjk->sik", R_prior, R)).as_rotvec()
+    inside = np.einsum("si,si->s", e, np.linalg.solve(cov_gate, e.T).T) <= params.gate_chi2
+    best = int(np.lexsort((support, inside))[-1])
+    return R[best] if support[best] > 0 else None

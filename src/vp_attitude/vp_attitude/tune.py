@@ -251,7 +251,7 @@ def parse_set(items: list[str]) -> dict[str, list]:
             raise ValueError(f"--set {item!r}: expected NAME=V1,V2,...")
         if name not in fields:
             raise ValueError(f"--set {name}: not a vp_attitude parameter (known: {', '.join(sorted(fields))})")
-        cast = int if fields[name] == "int" else float
+        cast = {"int": int, "float": float, "str": str}[fields[name]]
         out[name] = [cast(v) for v in values.split(",")]
     return out
 
