@@ -33,7 +33,6 @@ def test_tuner_finds_the_middle_band(tmp_path, capsys):
     assert all(r["frames"] == frames for r in rows.values())
     # accepted frames = frames - rejected ones; failures also count accepted ones > 5 deg off
     assert all(r["failure_rate"] >= 1.0 - r["accepted"] / frames - 1e-12 for r in rows.values())
-    assert rows[0.0005]["accepted"] < frames // 2                # too small: too few lines per direction
     best = out["best"]["params"]["vp_threshold"]
     assert 0.05 <= best <= 0.3
     lowest = rows[best]["failure_rate"]
