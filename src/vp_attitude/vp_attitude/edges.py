@@ -32,10 +32,14 @@ class EdgePixels:
 
 @lru_cache(maxsize=8)
 def _ray_table(model: FisheyeModel) -> np.ndarray:
-    """(H, W, 3) float32 unit ray of every pixel centre."""
+    """(H, W, 3, 3) float32: the unit ray of every pixel centre, and its derivatives along u
+    and along v (central differences over half a pixel)."""
     v, u = np.mgrid[0 : model.height, 0 : model.width]
-    pixels = np.column_stack([u.ravel(), v.ravel()])
-    return model.lift(pixels).astype(np.float32).reshape(model.height, model.width, 3)
+    pixels = np.column_stack([u.ravel(), v.ravel()]).astype(float)
+    table = [model.lift(pixels)]
+    for step in ([0.5, 0.0], [0.0, 0.5]):
+        table.append(model.lift(pixels + step) - model.lift(pixels - step))
+    return np.stack(table, axis=1).astype(np.float32).reshape(model.height, model.width, 3, 3)
 
 
 @lru_cache(maxsize=32)
@@ -94,17 +98,18 @@ def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> Edg
     keep = area >= params.min_component_pixels
     keep[0] = False
     sel = keep[lab]
-    order = np.argsort(lab[sel], kind="stable")
+    order = np.argsort(lab[sel].astype(np.uint16 if len(area) <= 1 << 16 else np.int64), kind="stable")
     uv, gx, gy = uv[sel][order], gx[sel][order], gy[sel][order]
     component = (np.cumsum(keep) - 1)[lab[sel][order]]
     starts = np.concatenate([[0], np.cumsum(area[keep])]).astype(np.int64)
 
     us, vs = uv[:, 0], uv[:, 1]
-    rays = _ray_table(model).reshape(-1, 3)[vs * model.width + us].astype(np.float64)
+    table = _ray_table(model).reshape(-1, 3, 3)[vs * model.width + us]
+    rays = table[:, 0].astype(np.float64)
     return EdgePixels(
         pixels=uv,
         rays=rays,
-        pixel_normals=_gradient_normals(us, vs, gx, gy, rays, model),
+        pixel_normals=_gradient_normals(gx, gy, rays, table[:, 1], table[:, 2]),
         component=component.astype(np.int64),
         starts=starts,
     )
@@ -138,11 +143,10 @@ def _junctions(uv: np.ndarray, gx: np.ndarray, gy: np.ndarray, model: FisheyeMod
 
 
 def _gradient_normals(
-    us: np.ndarray, vs: np.ndarray, gx: np.ndarray, gy: np.ndarray, rays: np.ndarray, model: FisheyeModel
+    gx: np.ndarray, gy: np.ndarray, rays: np.ndarray, d_du: np.ndarray, d_dv: np.ndarray
 ) -> np.ndarray:
-    """Normal of the great circle through each ray along the edge's image tangent (Sobel gradient)."""
-    norm = np.hypot(gx, gy)
-    norm[norm == 0.0] = 1.0
-    ahead = model.lift(np.column_stack([us - gy / norm, vs + gx / norm]))
-    n = np.cross(rays, ahead)
+    """Normal of the great circle through each ray along the edge's image tangent (-gy, gx)
+    (Sobel gradient): ray x (d ray / d tangent)."""
+    ahead = d_du * (-gy)[:, None] + d_dv * gx[:, None]
+    n = np.cross(rays, ahead.astype(np.float64))
     return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)

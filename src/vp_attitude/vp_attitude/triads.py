@@ -38,7 +38,15 @@ def candidate_directions(normals: np.ndarray, params: VpParams, rng: np.random.G
     return found
 
 
-def triad_seeds(normals: np.ndarray, candidates: list[np.ndarray], params: VpParams) -> list[np.ndarray]:
+ORTHOGONAL_GENERATORS = 128
+"""At most this many normals (a random subset) propose a candidate's orthogonal partners: any
+member of a family proposes the family's direction, so a family of 1 % of the planes or more
+is almost surely proposed, at a fixed cost however cluttered the frame."""
+
+
+def triad_seeds(
+    normals: np.ndarray, candidates: list[np.ndarray], params: VpParams, rng: np.random.Generator
+) -> list[np.ndarray]:
     """(3, 3) orthonormal column triads: near-orthogonal candidate pairs, and each candidate with
     its best orthogonal direction among the normals that do not vote for it."""
     seeds = []
@@ -48,7 +56,8 @@ def triad_seeds(normals: np.ndarray, candidates: list[np.ndarray], params: VpPar
             if abs(float(a @ b)) < max_dot:
                 seeds.append(_orthonormal(a, b))
         rest = normals[np.abs(normals @ a) >= params.vp_threshold]
-        b, _ = orthogonal_direction(rest, a, params.vp_threshold, params.min_normal_separation_deg)
+        gen = rest[rng.permutation(len(rest))[:ORTHOGONAL_GENERATORS]]
+        b, _ = orthogonal_direction(rest, a, params.vp_threshold, params.min_normal_separation_deg, gen)
         if b is not None:
             seeds.append(_orthonormal(a, b))
     return seeds
@@ -69,8 +78,8 @@ def best_triad(
 
     The candidate triads are scored as they are; the prediction is refined first (it may be
     several degrees off), the winner is refined by the caller."""
-    seeds = [order_rotation(s, R_prior) for s in triad_seeds(normals, candidate_directions(normals, params, rng),
-                                                             params)]
+    candidates = candidate_directions(normals, params, rng)
+    seeds = [order_rotation(s, R_prior) for s in triad_seeds(normals, candidates, params, rng)]
     seeds.append(refine_rotation(normals, R_prior, params.vp_threshold, iterations=2)[0])
     R = np.stack(seeds)
     support = (np.abs(np.einsum("nj,sjk->snk", normals, R)).min(axis=2) < params.vp_threshold).sum(axis=1)

@@ -52,10 +52,13 @@ def dominant_direction(
 
 
 def orthogonal_direction(
-    normals: np.ndarray, first: np.ndarray, threshold: float, min_separation_deg: float
+    normals: np.ndarray, first: np.ndarray, threshold: float, min_separation_deg: float,
+    generators: np.ndarray | None = None,
 ) -> tuple[np.ndarray | None, np.ndarray]:
-    """Best direction orthogonal to `first`: every normal n gives v = first x n (exhaustive)."""
-    best = _most_voted(normals, np.cross(first, normals), threshold, min_separation_deg)
+    """Best direction orthogonal to `first`: every normal n (of `generators`, default all)
+    gives v = first x n, voted on by all normals."""
+    gen = normals if generators is None else generators
+    best = _most_voted(normals, np.cross(first, gen), threshold, min_separation_deg)
     if best is None:
         return None, np.zeros(len(normals), dtype=bool)
     v2, inl = _refit(normals, best, threshold)
