@@ -40,7 +40,8 @@ from corridor_world.scene import Scene, load_scene
 from fisheye_camera import contract
 from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.mount import R_BASE_CAM
-from fisheye_camera.ros import QOS, set_stamp, stamp_ns, yaml_defaults
+from fisheye_camera.ros import QOS, set_stamp, stamp_ns
+from fisheye_camera.share import run_defaults
 from fisheye_render.renderer import Renderer, render_with_retry
 from vp_attitude.node import VpAttitudeNode
 from vp_attitude.params import METHODS, VpParams
@@ -246,7 +247,7 @@ def main() -> None:
     ap.add_argument("--size", nargs=2, type=int, default=[640, 480], metavar=("W", "H"), help="image size to render")
     ap.add_argument("--prior-noise-deg", type=float, default=1.0, help="/odom attitude white noise, sigma per axis")
     ap.add_argument("--prior-drift-deg-per-min", type=float, default=0.0, help="/odom attitude drift rate")
-    ap.add_argument("--period-s", type=float, default=yaml_defaults("quad_dynamics", "dynamics_node")["vision_period_s"],
+    ap.add_argument("--period-s", type=float, default=run_defaults()["vision_period_s"],
                     help="sim time between frames (default: the vision period)")
     ap.add_argument("--methods", default=",".join(METHODS), help=f"comma-separated, of {METHODS}")
     ap.add_argument("--tilt-deg", type=float, default=12.0, help="roll and pitch uniform within +-this (stress: 20)")
