@@ -104,7 +104,10 @@ def test_live_replay_gives_the_offline_estimates(ros):
     vision = VpAttitudeNode(context=ctx, parameter_overrides=[Parameter("use_sim_time", value=True)])
     sink = rclpy.create_node("sink", context=ctx)
     poses, statuses = {}, []
-    stamp = lambda h: h.stamp.sec * 10**9 + h.stamp.nanosec
+
+    def stamp(h):
+        return h.stamp.sec * 10**9 + h.stamp.nanosec
+
     sink.create_subscription(PoseStamped, "/vp_attitude/pose", lambda m: poses.update({stamp(m.header): m}), QOS)
     sink.create_subscription(DiagnosticArray, "/vp_attitude/status", lambda m: statuses.append(stamp(m.header)), QOS)
     player = BagPlayer(FIXTURE, topics=["/clock", "/odom", "/fisheye/camera_info", "/fisheye/image_raw"],

@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 import yaml
 from scipy.spatial.transform import Rotation
+from synthetic import camera_rotation, corridor_segments, render_lines
 
 from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.mount import R_BASE_CAM
-from synthetic import camera_rotation, corridor_segments, render_lines
 from vp_attitude.estimate_cli import main as estimate_main
 from vp_attitude.estimator import draw_debug, estimate_attitude, frame_rng
 from vp_attitude.params import VpParams

@@ -13,10 +13,10 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import CameraInfo, Image
+from synthetic import camera_rotation, corridor_segments, render_lines
 
 from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.mount import R_BASE_CAM
-from synthetic import camera_rotation, corridor_segments, render_lines
 from fisheye_camera.ros import QOS
 from vp_attitude.node import VpAttitudeNode
 from vp_attitude.rotation import rotation_angle_deg
@@ -202,7 +202,8 @@ def bad_image(case: str) -> Image:
     "case, reason",
     [("no_info", "no_camera_info"), ("size", "size_mismatch"), ("black", "black_image")]
     + [(f"image_{c}", "bad_image") for c in ("encoding", "zero_size", "step", "buffer")]
-    + [(f"info_{c}", "bad_camera_info") for c in ("zero_size", "zero_k", "negative_focal", "nan_k", "distortion_model")],
+    + [(f"info_{c}", "bad_camera_info")
+       for c in ("zero_size", "zero_k", "negative_focal", "nan_k", "distortion_model")],
 )
 def test_bad_input_warns_publishes_no_pose_and_keeps_running(harness: Harness, case: str, reason: str) -> None:
     info: CameraInfo | bool = case != "no_info"

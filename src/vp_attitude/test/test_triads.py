@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
-
 from synthetic import camera_rotation
+
 from vp_attitude.estimator import VpResult, attitude_from_planes
 from vp_attitude.params import VpParams
 from vp_attitude.rotation import rotation_angle_deg

@@ -69,13 +69,15 @@ def main(argv: list[str] | None = None) -> int:
     rgb = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
     r, p, y = np.radians(args.prior_rpy)
     prior = R_world_cam(Rotation.from_euler("ZYX", [y, p, r]).as_matrix(), mount).T
-    result = estimate_attitude(rgb, model, prior, params, frame_rng(params.seed, 0), isotropic(ROUGH_PRIOR_SIGMA_DEG))
+    rough = isotropic(ROUGH_PRIOR_SIGMA_DEG)
+    result = estimate_attitude(rgb, model, prior, params, frame_rng(params.seed, 0), rough)
 
     print(f"result: {'accepted' if result.accepted else 'rejected: ' + result.reason}")
     if result.R_cam_world is not None:
         q = Rotation.from_matrix(result.R_cam_world).as_quat()
         print("R_cam_world quaternion (x y z w): " + " ".join(f"{v:.6f}" for v in q))
-        print("vehicle roll pitch yaw (deg): " + " ".join(f"{v:.3f}" for v in vehicle_rpy_deg(result.R_cam_world, mount)))
+        rpy = vehicle_rpy_deg(result.R_cam_world, mount)
+        print("vehicle roll pitch yaw (deg): " + " ".join(f"{v:.3f}" for v in rpy))
     x, yy, z = result.planes_per_direction
     print(f"planes: {result.planes} (world x {x}, y {yy}, z {z})")
     print(f"fit_rms_deg {result.fit_rms_deg:.3f} orthogonality_deg {result.orthogonality_deg:.3f} "

@@ -10,17 +10,16 @@ from __future__ import annotations
 
 import math
 from collections import OrderedDict
-from typing import Generic, Sequence, TypeVar
+from collections.abc import Sequence
 
 import numpy as np
 
 from fisheye_camera.camera import FisheyeModel
 
-T = TypeVar("T")
-Img = TypeVar("Img")
 
-
-def camera_model(width: int, height: int, K: Sequence[float], distortion_model: str, D: Sequence[float]) -> FisheyeModel:
+def camera_model(
+    width: int, height: int, K: Sequence[float], distortion_model: str, D: Sequence[float]
+) -> FisheyeModel:
     """The fisheye model of a CameraInfo; ValueError unless the size is positive, K holds 9
     finite values with positive focal lengths, and the distortion model is the known one."""
     if width <= 0 or height <= 0:
@@ -40,7 +39,7 @@ def estimator_image(array: np.ndarray, encoding: str) -> np.ndarray:
     return array[:, :, ::-1] if encoding == "bgr8" else array
 
 
-class StampBuffer(Generic[T]):
+class StampBuffer[T]:
     """The last `keep` values by integer-nanosecond stamp."""
 
     def __init__(self, keep: int) -> None:
@@ -66,7 +65,7 @@ class StampBuffer(Generic[T]):
         return next(reversed(self._items.values())) if self._items else None
 
 
-class Pairing(Generic[Img]):
+class Pairing[Img]:
     """Pairs images with the CameraInfo (a model, or the reason it is invalid) of their stamp."""
 
     def __init__(self, keep: int = 64) -> None:

@@ -37,8 +37,8 @@ from fisheye_camera.mount import R_cam_world
 from .estimator import PLANE_STAGE_FIELDS, VpResult, attitude_from_planes, draw_debug, frame_rng, line_planes
 from .params import VpParams
 from .prediction import AttitudePredictor, OdomAttitude
-from .uncertainty import isotropic, odom_attitude_covariance
 from .rotation import rotation_angle_deg
+from .uncertainty import isotropic, odom_attitude_covariance
 
 DEFAULT_GRID = {"vp_threshold": [0.0005, 0.05, 0.1, 0.15, 0.22, 0.3, 0.6]}
 FAILURE_DEG = 5.0
@@ -180,15 +180,18 @@ def best_row(rows: list[dict]) -> dict:
                                     else float("inf")))
 
 
+def _fmt(v: float | None) -> str:
+    return "-" if v is None else f"{v:.3f}"
+
+
 def markdown(rows: list[dict]) -> str:
     names = list(rows[0]["params"])
     head = names + ["frames", "accepted", "failure rate", "median err (deg)", "p99 err (deg)", "ms/frame"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
-        fmt = lambda v: "-" if v is None else f"{v:.3f}"
         lines.append("| " + " | ".join([*(str(r["params"][n]) for n in names), str(r["frames"]), str(r["accepted"]),
-                                         f"{100 * r['failure_rate']:.1f} %", fmt(r["median_error_deg"]),
-                                         fmt(r["p99_error_deg"]), f"{r['ms_per_frame']:.1f}"]) + " |")
+                                         f"{100 * r['failure_rate']:.1f} %", _fmt(r["median_error_deg"]),
+                                         _fmt(r["p99_error_deg"]), f"{r['ms_per_frame']:.1f}"]) + " |")
     return "\n".join(lines)
 
 

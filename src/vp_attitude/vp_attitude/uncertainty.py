@@ -9,7 +9,7 @@ Odometry.pose.covariance), in rad^2: R_cam_world_true = R_cam_world exp(-[delta]
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 from scipy.spatial.transform import Rotation
