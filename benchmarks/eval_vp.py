@@ -133,6 +133,8 @@ class NodeDriver:
         self._spin_until(lambda: all(p.get_subscription_count() > 0 for p in self.pubs.values()), 20.0)
 
     def _on_status(self, msg: DiagnosticArray) -> None:
+        if not msg.status or msg.status[0].name != contract.VISION_FRAME_STATUS:
+            return
         s = msg.status[0]
         self.statuses[stamp_ns(msg.header.stamp)] = {"message": s.message, **{kv.key: kv.value for kv in s.values}}
 

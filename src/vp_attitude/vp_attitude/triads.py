@@ -6,10 +6,11 @@ slats, shadow stripes) can outvote a true direction and take its place. Here sev
 directions are taken by sequential RANSAC (eq. 3.1-3.3, each removing its voters); every
 near-orthogonal pair of them, every candidate with its best orthogonal partner, and the
 prediction itself seed an orthogonal triad, refined on all normals (Gauss-Newton). Each
-triad is scored by its support (planes orthogonal to one of its axes, eq. 3.2); of the
-triads inside the jump gate (uncertainty.mahalanobis2 <= gate_chi2) the best-supported is
-kept, so the prior disambiguates only as far as its covariance allows. With none inside
-the gate the best-supported of all is returned, for the gate to reject.
+triad is refined on the normals and scored by its support on all three axes (triad_score,
+eq. 3.2 at the refit's threshold); of the triads inside the jump gate (squared Mahalanobis
+distance <= gate_chi2) the best-scored is kept, so the prior disambiguates only as far as
+its covariance allows. With none inside the gate the best of all is returned, for the gate
+to reject.
 """
 from __future__ import annotations
 
@@ -73,17 +74,34 @@ def _orthonormal(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def best_triad(
     normals: np.ndarray, R_prior: np.ndarray, cov_gate: np.ndarray, params: VpParams, rng: np.random.Generator
 ) -> np.ndarray | None:
-    """R_cam_world of the best-supported triad inside the gate (labelled after the prior), or None.
-    `cov_gate`: the prior's covariance plus the estimate's (world axes, rad^2).
-
-    The candidate triads are scored as they are; the prediction is refined first (it may be
-    several degrees off), the winner is refined by the caller."""
+    """R_cam_world of the best triad inside the gate (labelled after the prior), or None.
+    `cov_gate`: the prior's covariance plus the estimate's (world axes, rad^2)."""
     candidates = candidate_directions(normals, params, rng)
-    seeds = [order_rotation(s, R_prior) for s in triad_seeds(normals, candidates, params, rng)]
-    seeds.append(refine_rotation(normals, R_prior, params.vp_threshold, iterations=2)[0])
-    R = np.stack(seeds)
-    support = (np.abs(np.einsum("nj,sjk->snk", normals, R)).min(axis=2) < params.vp_threshold).sum(axis=1)
-    e = Rotation.from_matrix(np.einsum("ji,sjk->sik", R_prior, R)).as_rotvec()
-    inside = np.einsum("si,si->s", e, np.linalg.solve(cov_gate, e.T).T) <= params.gate_chi2
-    best = int(np.lexsort((support, inside))[-1])
-    return R[best] if support[best] > 0 else None
+    seeds = [order_rotation(s, R_prior) for s in triad_seeds(normals, candidates, params, rng)] + [R_prior]
+    best, best_key = None, None
+    for seed in _distinct(seeds):
+        R, _ = refine_rotation(normals, seed, params.vp_threshold, iterations=2)
+        R, labels = refine_rotation(normals, R, params.refine_threshold, iterations=2)
+        support = np.bincount(labels[labels >= 0], minlength=3)
+        e = Rotation.from_matrix(R_prior.T @ R).as_rotvec()
+        key = (bool(e @ np.linalg.solve(cov_gate, e) <= params.gate_chi2), triad_score(support))
+        if best_key is None or key > best_key:
+            best, best_key = R, key
+    return best if best_key is not None and best_key[1] > 0.0 else None
+
+
+def triad_score(support: np.ndarray) -> float:
+    """sum_j log(1 + n_j) over the triad's three axes (n_j: planes of direction j at the refit's
+    threshold): a triad is judged on the evidence of all three of its directions, so a strong
+    family without orthogonal partners (slanted slats, shadow stripes, an askew building's
+    edges with the verticals) does not outweigh a complete Manhattan frame."""
+    return float(np.log1p(support).sum())
+
+
+def _distinct(seeds: list[np.ndarray], min_deg: float = 1.0) -> list[np.ndarray]:
+    """The seeds, without those within min_deg of an earlier one."""
+    kept: list[np.ndarray] = []
+    for s in seeds:
+        if all(Rotation.from_matrix(k.T @ s).magnitude() > np.radians(min_deg) for k in kept):
+            kept.append(s)
+    return kept
