@@ -6,8 +6,10 @@ slats, shadow stripes) can outvote a true direction and take its place. Here sev
 directions are taken by sequential RANSAC (eq. 3.1-3.3, each removing its voters); every
 near-orthogonal pair of them, every candidate with its best orthogonal partner, and the
 prediction itself seed an orthogonal triad, refined on all normals (Gauss-Newton). Each
-triad is refined on the normals and scored by its support on all three axes (triad_score,
-eq. 3.2 at the refit's threshold); of the triads inside the jump gate (squared Mahalanobis
+triad is refined on the normals (all at once, `refine_all`) and scored by its support on all
+three axes: sum_j log(1 + n_j), n_j the planes of axis j at the refit's threshold (eq. 3.2), so a
+strong family without orthogonal partners (slanted slats, shadow stripes, an askew building's
+edges with the verticals) does not outweigh a complete Manhattan frame; of the triads inside the jump gate (squared Mahalanobis
 distance <= gate_chi2) the best-scored is kept, so the prior disambiguates only as far as
 its covariance allows. With none inside the gate the best of all is returned, for the gate
 to reject.
@@ -21,7 +23,7 @@ from scipy.spatial.transform import Rotation
 
 from .params import VpParams
 from .rotation import order_rotation
-from .vanishing import dominant_direction, orthogonal_direction, refine_rotation
+from .vanishing import dominant_direction, orthogonal_direction
 
 
 def candidate_directions(normals: np.ndarray, params: VpParams, rng: np.random.Generator) -> list[np.ndarray]:
@@ -67,8 +69,9 @@ def triad_seeds(
 def _orthonormal(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Columns a, b made orthogonal to a, a x b."""
     b = b - (b @ a) * a
-    b = b / np.linalg.norm(b)
-    return np.column_stack([a, b, np.cross(a, b)])
+    b = b / np.sqrt(b @ b)
+    c = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    return np.column_stack([a, b, c])
 
 
 def best_triad(
@@ -78,30 +81,43 @@ def best_triad(
     `cov_gate`: the prior's covariance plus the estimate's (world axes, rad^2)."""
     candidates = candidate_directions(normals, params, rng)
     seeds = [order_rotation(s, R_prior) for s in triad_seeds(normals, candidates, params, rng)] + [R_prior]
-    best, best_key = None, None
-    for seed in _distinct(seeds):
-        R, _ = refine_rotation(normals, seed, params.vp_threshold, iterations=2)
-        R, labels = refine_rotation(normals, R, params.refine_threshold, iterations=2)
-        support = np.bincount(labels[labels >= 0], minlength=3)
-        e = Rotation.from_matrix(R_prior.T @ R).as_rotvec()
-        key = (bool(e @ np.linalg.solve(cov_gate, e) <= params.gate_chi2), triad_score(support))
-        if best_key is None or key > best_key:
-            best, best_key = R, key
-    return best if best_key is not None and best_key[1] > 0.0 else None
+    R = refine_all(normals, _distinct(np.stack(seeds)), params.vp_threshold, 1)
+    R = refine_all(normals, R, params.refine_threshold, 1)
+    d = np.abs(normals @ R)
+    inlier = d.min(axis=2) < params.refine_threshold
+    support = np.stack([((d.argmin(axis=2) == j) & inlier).sum(axis=1) for j in range(3)], axis=1)
+    e = Rotation.from_matrix(R_prior.T @ R).as_rotvec()
+    inside = np.einsum("si,si->s", e, np.linalg.solve(cov_gate, e.T).T) <= params.gate_chi2
+    score = np.log1p(support).sum(axis=1)
+    best = int(np.lexsort((score, inside))[-1])
+    return R[best] if score[best] > 0.0 else None
 
 
-def triad_score(support: np.ndarray) -> float:
-    """sum_j log(1 + n_j) over the triad's three axes (n_j: planes of direction j at the refit's
-    threshold): a triad is judged on the evidence of all three of its directions, so a strong
-    family without orthogonal partners (slanted slats, shadow stripes, an askew building's
-    edges with the verticals) does not outweigh a complete Manhattan frame."""
-    return float(np.log1p(support).sum())
+def _distinct(R: np.ndarray, min_deg: float = 1.0) -> np.ndarray:
+    """The (S, 3, 3) rotations without those within min_deg of an earlier one."""
+    flat = R.reshape(len(R), 9)
+    near = flat @ flat.T > 1.0 + 2.0 * np.cos(np.radians(min_deg))  # trace(R_a^T R_b)
+    keep = [i for i in range(len(R)) if not near[i, :i].any()]
+    return R[keep]
 
 
-def _distinct(seeds: list[np.ndarray], min_deg: float = 1.0) -> list[np.ndarray]:
-    """The seeds, without those within min_deg of an earlier one."""
-    kept: list[np.ndarray] = []
-    for s in seeds:
-        if all(Rotation.from_matrix(k.T @ s).magnitude() > np.radians(min_deg) for k in kept):
-            kept.append(s)
-    return kept
+def refine_all(normals: np.ndarray, R: np.ndarray, threshold: float, iterations: int) -> np.ndarray:
+    """vanishing.refine_rotation on a stack of (S, 3, 3) rotations at once: Gauss-Newton on the
+    normals each labels (|n . r_j| < threshold, the nearest axis), left perturbation; a rotation
+    with fewer than 3 labelled normals or a singular system keeps its value."""
+    for _ in range(iterations):
+        d = normals @ R  # (S, n, 3): n_i . r_j
+        label = np.abs(d).argmin(axis=2)
+        r = np.take_along_axis(d, label[..., None], axis=2)[..., 0]
+        used = np.abs(r) < threshold
+        c = np.take_along_axis(R.transpose(0, 2, 1), label[..., None], axis=1)  # (S, n, 3): r_label(i)
+        J = np.cross(c, normals[None]) * used[..., None]
+        JtJ = J.transpose(0, 2, 1) @ J
+        eig = np.linalg.eigvalsh(JtJ)
+        ok = (used.sum(axis=1) >= 3) & (eig[:, 0] > 1e-8 * eig[:, 2])
+        step = np.zeros((len(R), 3))
+        if ok.any():
+            g = (J[ok] * (r[ok] * used[ok])[..., None]).sum(axis=1)
+            step[ok] = -np.linalg.solve(JtJ[ok], g[..., None])[..., 0]
+        R = Rotation.from_rotvec(step).as_matrix() @ R
+    return R
