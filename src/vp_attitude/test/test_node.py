@@ -264,3 +264,16 @@ def test_debug_image_and_counters(harness: Harness) -> None:
         counters = {kv.key: kv.value for kv in diag.status[0].values}
     assert counters["accepted"] == "1" and counters["rejected"] == "1" and counters["rejected_black_image"] == "1"
     assert counters["rejected_jump"] == "0" and diag.status[0].name == "vp_attitude_node: counters"
+
+
+def test_the_mount_parameter_composes_odom_into_the_prior(harness: Harness) -> None:
+    """A mount 20 deg off in yaw turns an exact /odom (0.5 deg declared) into a prior 20 deg off."""
+    stamp = rclpy.time.Time(seconds=1).to_msg()
+    assert harness.node.set_parameters([Parameter("mount_rpy_deg", value=[180.0, 0.0, -70.0])])[0].successful
+    got = harness.frame(1, image_msg(GRAY), odom=odometry(stamp, 0.0, 0.5))
+    level, message, values = status_of(got)
+    assert message == "rejected: jump" and abs(float(values["jump_deg"]) - 20.0) < 1.0
+    assert not harness.node.set_parameters([Parameter("mount_rpy_deg", value=[1.0, 2.0])])[0].successful
+    assert harness.node.set_parameters([Parameter("mount_rpy_deg", value=[180.0, 0.0, -90.0])])[0].successful
+    stamp = rclpy.time.Time(seconds=2).to_msg()
+    assert status_of(harness.frame(2, image_msg(GRAY), odom=odometry(stamp, 0.0, 0.5)))[1] == "accepted"
