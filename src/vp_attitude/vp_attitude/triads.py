@@ -5,14 +5,14 @@ orthogonal to it. A strong non-Manhattan family (an exterior building at another
 slats, shadow stripes) can outvote a true direction and take its place. Here several
 directions are taken by sequential RANSAC (eq. 3.1-3.3, each removing its voters); every
 near-orthogonal pair of them, every candidate with its best orthogonal partner, and the
-prediction itself seed an orthogonal triad, refined on all normals (Gauss-Newton). Each
-triad is refined on the normals (all at once, `refine_all`) and scored by its support on all
-three axes: sum_j log(1 + n_j), n_j the planes of axis j at the refit's threshold (eq. 3.2), so a
-strong family without orthogonal partners (slanted slats, shadow stripes, an askew building's
-edges with the verticals) does not outweigh a complete Manhattan frame; of the triads inside the jump gate (squared Mahalanobis
-distance <= gate_chi2) the best-scored is kept, so the prior disambiguates only as far as
-its covariance allows. With none inside the gate the best of all is returned, for the gate
-to reject.
+prediction itself seed an orthogonal triad. The distinct triads are refined on all normals
+at once (Gauss-Newton, `refine_all`) and scored on all three axes: sum_j log(1 + n_j), n_j
+the planes of axis j at the refit's threshold (eq. 3.2), so a strong family without
+orthogonal partners (slanted slats, shadow stripes, an askew building's edges with the
+verticals) does not outweigh a complete Manhattan frame. Of the triads inside the jump gate
+(squared Mahalanobis distance <= gate_chi2) the best-scored is kept, so the prior
+disambiguates only as far as its covariance allows; with none inside the gate the best of
+all is returned, for the gate to reject.
 """
 from __future__ import annotations
 
