@@ -14,6 +14,8 @@ from collections.abc import Sequence
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from .vanishing import normal_equations
+
 
 def isotropic(sigma_deg: float) -> np.ndarray:
     """sigma^2 I, sigma in degrees, as rad^2."""
@@ -44,16 +46,10 @@ def refit_covariance(
     its header frame (fisheye_optical_frame). None with fewer than 4 labelled planes or on a
     singular geometry (all planes of one direction).
     """
-    used = labels >= 0
-    if used.sum() < 4:
+    system = normal_equations(normals, labels, R_cam_world) if (labels >= 0).sum() >= 4 else None
+    if system is None:
         return None
-    n = normals[used]
-    c = R_cam_world[:, labels[used]].T
-    r = np.einsum("ij,ij->i", n, c)
-    J = np.cross(c, n)
-    JtJ = J.T @ J
-    if np.linalg.cond(JtJ) > 1e8:
-        return None
+    r, _, JtJ = system
     s2 = float(r @ r) / (len(r) - 3)
     return s2 * np.linalg.inv(JtJ) + isotropic(floor_deg)
 

@@ -129,20 +129,31 @@ def refine_rotation(
     """
     labels = label_planes(normals, R, threshold)
     for _ in range(iterations):
-        use = labels >= 0
-        if use.sum() < 3:
+        system = normal_equations(normals, labels, R)
+        if system is None:
             break
-        n = normals[use]
-        c = R[:, labels[use]].T
-        r = np.einsum("ij,ij->i", n, c)
-        J = np.cross(c, n)
-        JtJ = J.T @ J
-        if np.linalg.cond(JtJ) > 1e8:
-            break
+        r, J, JtJ = system
         d = -np.linalg.solve(JtJ, J.T @ r)
         R = _exp(d) @ R
         labels = label_planes(normals, R, threshold)
     return R, labels
+
+
+def normal_equations(
+    normals: np.ndarray, labels: np.ndarray, R: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Residuals r_i = n_i . r_label(i) of the labelled normals, their Jacobian J_i = r_label(i) x n_i
+    for R <- exp([d]x) R, and J^T J; None with fewer than 3 labelled normals or a singular J^T J."""
+    use = labels >= 0
+    if use.sum() < 3:
+        return None
+    n = normals[use]
+    c = R[:, labels[use]].T
+    J = np.cross(c, n)
+    JtJ = J.T @ J
+    if np.linalg.cond(JtJ) > 1e8:
+        return None
+    return np.einsum("ij,ij->i", n, c), J, JtJ
 
 
 def _exp(w: np.ndarray) -> np.ndarray:
