@@ -15,6 +15,7 @@ from pathlib import Path
 import yaml
 from ament_index_python.packages import get_packages_with_prefixes
 from corridor_world.scene import load_scene, scene_path
+from fisheye_camera.share import read_yaml
 
 OPTIONS = {"resolution": "--resolution", "duration": "--duration", "vision_period": "--vision-period"}
 """Spec keys that are sim.sh options (their defaults are sim.sh's)."""
@@ -192,10 +193,5 @@ def parse_spec(data: object, default_name: str, base: Path) -> Spec:
 def load_spec(path: Path) -> Spec:
     """The spec in a YAML file (its name: the `name` key, else the file's stem)."""
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except OSError as e:
-        raise ValueError(f"cannot read the spec {path}: {e.strerror}") from e
-    except yaml.YAMLError as e:
-        raise ValueError(f"the spec {path} is not valid YAML: {e}") from e
+    data = read_yaml(path, "the spec")
     return parse_spec(data, path.stem, path.resolve().parent)

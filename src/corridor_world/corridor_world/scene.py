@@ -16,9 +16,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import yaml
 
-from fisheye_camera.share import share_dir
+from fisheye_camera.share import read_yaml, share_dir
 
 from . import elements as el
 from . import validate
@@ -212,13 +211,7 @@ def load_scene(name_or_path: str) -> Scene:
     path = scene_path(name_or_path)
     if not path.is_file():
         raise ValueError(f"scene file not found: {path}")
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
-        raise ValueError(f"scene file {path}: not valid YAML: {getattr(exc, 'problem', None) or exc}{where}"
-                         .replace("\n", " ")) from None
+    data = read_yaml(path, "scene file")
     try:
         return _parse_scene(data, path)
     except ValueError as exc:

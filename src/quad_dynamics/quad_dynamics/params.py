@@ -10,8 +10,7 @@ import math
 from dataclasses import dataclass, fields
 from pathlib import Path
 
-import yaml
-from fisheye_camera.share import share_dir
+from fisheye_camera.share import read_yaml, share_dir
 
 PACKAGE = "quad_dynamics"
 NODE_NAME = "dynamics_node"
@@ -154,10 +153,7 @@ def resolve_config(path_or_name: str) -> Path:
 
 def _read(path_or_name: str) -> dict:
     path = resolve_config(path_or_name)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise ValueError(f"cannot read vehicle file {path}: {exc}") from exc
+    data = read_yaml(path, "vehicle file")
     if not isinstance(data, dict):
         raise ValueError(f"{path}: expected a mapping")
     return data
