@@ -1,0 +1,299 @@
+"""The vehicle's place in the corridor from the labelled line projections (seed §3.1, §5.3).
+
+A 3D line of direction d through the point p (camera at the origin) has the projection
+plane normal n ∝ d × p (§3.1). In the corridor frame C that the vanishing directions give
+(x along the corridor the vehicle faces, y to its left, z up), a floor–wall junction
+(direction x, at lateral y and height −h) has n ∝ (0, h, y): y / h = n_z / n_y. The end
+wall's floor junction (direction y, at distance x ahead) has x / h = n_z / n_x. The
+ceiling–wall junctions give the same ratios in units of (ceiling − h).
+
+Metric cue: the camera's height h above the floor, from the rangefinder height on /odom
+(documented in docs/INTERFACES.md). The two floor junctions then give the lateral offset
+and the corridor width; the width, tracked across frames, turns a single junction (or the
+two ceiling ones) into an offset when a floor junction is not seen.
+
+Junction lines are picked by direction label and place on the sphere: below (floor) or
+above (ceiling) the horizon, left or right; long lines only (floor tiles, door frames and
+columns give short ones), near the camera along the corridor; the innermost floor line
+per side (a skirting's or dado's top edge lies outside it once assumed on the floor); the
+nearest wide across-corridor floor line ahead for the end wall. `CorridorTracker` keeps a
+pick only when it agrees with the previous frames in the odometry frame (furniture and
+door-frame lines do not persist at one place). Pure NumPy, no ROS.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from fisheye_camera.mount import R_BASE_CAM
+
+UNSEEN = -1.0
+"""Variance of a quantity that was not seen in the frame (its value is NaN)."""
+
+
+@dataclass(frozen=True)
+class CorridorParams:
+    """Thresholds of the corridor pose (defaults: config/corridor.yaml)."""
+
+    min_depression_deg: float   # a line (or line end) closer than this to the horizon is not placed
+    min_length_m: float         # a junction's inliers span at least this, metres along the line
+    near_m: float               # a side junction's inliers come within this of the camera, along the corridor
+    line_sigma_deg: float       # angular noise of a projection plane's normal (for the variances)
+    side_gate_m: float          # a side junction's pick agrees with the track within this, metres
+    end_gate_ratio: float       # an end-wall pick agrees with the track within this share of its distance
+    end_margin_m: float         # a side junction ending this far before the end wall leaves an opening
+
+
+@dataclass(frozen=True)
+class CorridorPose:
+    """One frame's place in the corridor (metres, corridor frame C); unseen: NaN, variance UNSEEN."""
+
+    along_axis: int             # world axis (0 x, 1 y) of C's x
+    along_sign: float           # +1 / -1: C's x is + or - that world axis
+    lateral_m: float            # camera's offset from the centre line, + to the left
+    lateral_var: float
+    height_m: float             # camera's height above the floor (the metric cue)
+    height_var: float
+    end_m: float                # distance ahead to the end wall's floor junction
+    end_var: float
+    opening_m: float            # distance ahead to where a side junction ends (next corridor)
+    opening_var: float
+    opening_side: int           # +1 left, -1 right, 0 none seen
+    width_m: float              # corridor width measured from the two floor junctions (tracked)
+    width_var: float
+    lateral_source: str         # "floor_pair", "floor_left", "floor_right", "ceiling_pair" or "none"
+
+
+@dataclass
+class Candidate:
+    """A junction candidate: its position in C relative to the camera and what it spans."""
+
+    position: float             # y of a side line, x of an across line, metres
+    variance: float
+    lo: float                   # inlier extent along the line, metres
+    hi: float
+    support: int
+
+
+def corridor_frame(R_cam_world: np.ndarray, R_base_cam: np.ndarray = R_BASE_CAM) -> tuple[np.ndarray, int, float]:
+    """R_C_cam, the along axis and its sign: C's x is the horizontal world axis nearest the
+    vehicle's forward direction (base x), C's z is world z."""
+    forward_world = R_cam_world.T @ R_base_cam.T[:, 0]
+    axis = int(np.argmax(np.abs(forward_world[:2])))
+    sign = 1.0 if forward_world[axis] >= 0.0 else -1.0
+    x = np.zeros(3)
+    x[axis] = sign
+    z = np.array([0.0, 0.0, 1.0])
+    R_C_world = np.vstack([x, np.cross(z, x), z])
+    return R_C_world @ R_cam_world.T, axis, sign
+
+
+def _candidates(normals_C: np.ndarray, rays_C: np.ndarray, point_plane: np.ndarray, planes: np.ndarray,
+                family: int, floor: bool, h: float, p: CorridorParams) -> list[Candidate]:
+    """Long floor (z = -h) or ceiling (z = +h) lines of C direction `family` (0 along, 1 across)."""
+    other = 1 - family  # the horizontal coordinate that places the line
+    sin_min = math.sin(math.radians(p.min_depression_deg))
+    sigma = math.radians(p.line_sigma_deg)
+    out = []
+    for k in planes:
+        r = rays_C[point_plane == k]
+        r = r[r[:, 2] < -sin_min] if floor else r[r[:, 2] > sin_min]
+        n = normals_C[k]
+        if len(r) < 2 or abs(n[other]) < 1e-9:
+            continue
+        pos = (h if floor else -h) * n[2] / n[other]
+        along = r[:, family] * h / np.abs(r[:, 2])
+        if along.max() - along.min() >= p.min_length_m:
+            var = ((h * h + pos * pos) / h * sigma) ** 2
+            out.append(Candidate(float(pos), float(var), float(along.min()), float(along.max()), len(r)))
+    return out
+
+
+def _cluster(cands: list[Candidate], tol: float) -> Candidate:
+    """The support-weighted mean of the candidates within `tol` of the first (one physical line
+    seen as several segments), with the union of their extents."""
+    same = [c for c in cands if abs(c.position - cands[0].position) <= tol]
+    w = np.array([c.support for c in same], float)
+    return Candidate(float(np.average([c.position for c in same], weights=w)),
+                     float(np.average([c.variance for c in same], weights=w)),
+                     min(c.lo for c in same), max(c.hi for c in same), int(w.sum()))
+
+
+def _innermost(cands: list[Candidate], side: float, p: CorridorParams) -> Candidate | None:
+    """The junction of one side: the innermost long line coming near the camera."""
+    own = sorted((c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m and c.hi >= -p.near_m),
+                 key=lambda c: abs(c.position))
+    return _cluster(own, 0.5 * p.side_gate_m) if own else None
+
+
+def _end_wall(cands: list[Candidate], left: float, right: float, tol: float) -> Candidate | None:
+    """The end wall's floor junction: the nearest across line ahead spanning half the corridor."""
+    half = 0.5 * (left - right)
+    wide = sorted((c for c in cands if c.position > 0.0 and min(c.hi, left) - max(c.lo, right) >= half),
+                  key=lambda c: c.position)
+    return _cluster(wide, tol) if wide else None
+
+
+@dataclass
+class LineTrack:
+    """One junction's position relative to the camera along C's `axis`, carried across frames
+    by the odometry's displacement: a pick is kept when it agrees with the track, or with the
+    previous frame's pick (then it becomes the track)."""
+
+    axis: int
+    value: float | None = None
+    pending: float | None = None
+
+    def move(self, delta_C: np.ndarray) -> None:
+        """The camera moved by delta_C (corridor frame): the line moved by -delta_C relative to it."""
+        d = float(delta_C[self.axis])
+        self.value = None if self.value is None else self.value - d
+        self.pending = None if self.pending is None else self.pending - d
+
+    def update(self, pick: float | None, gate: float) -> bool:
+        """Whether `pick` is consistent across frames."""
+        if pick is None:
+            return False
+        for ref in (self.value, self.pending):
+            if ref is not None and abs(pick - ref) <= gate:
+                self.value, self.pending = pick, None
+                return True
+        self.pending = pick
+        return False
+
+
+@dataclass
+class CorridorTracker:
+    """Frame-to-frame consistency of the junction lines, and the tracked corridor width."""
+
+    params: CorridorParams
+    tracks: dict = field(default_factory=dict)
+    width: float | None = None
+    width_var: float = UNSEEN
+    key: tuple | None = None
+    last_position: np.ndarray | None = None
+
+    def start_frame(self, key: tuple, R_C_odom: np.ndarray, p_odom_cam: np.ndarray) -> None:
+        """Carry the tracks by the odometry displacement since the last frame; a new corridor
+        axis (the turn) starts new tracks: the end wall and the side lines are new lines."""
+        p = np.asarray(p_odom_cam, float)
+        if key != self.key:
+            self.tracks, self.key = {}, key
+        elif self.last_position is not None:
+            delta = R_C_odom @ (p - self.last_position)
+            for t in self.tracks.values():
+                t.move(delta)
+        self.last_position = p
+
+    def track(self, name: str, axis: int, pick: float, gate: float) -> bool:
+        """Whether this frame's pick for the line `name` agrees with the previous frames."""
+        return self.tracks.setdefault(name, LineTrack(axis)).update(pick, gate)
+
+    def update_width(self, width: float, var: float) -> None:
+        """Running inverse-variance mean of the measured widths, each frame weighing at least
+        MIN_WIDTH_WEIGHT (a corridor after the turn may differ a little)."""
+        if self.width is None:
+            self.width, self.width_var = width, var
+            return
+        w = max(MIN_WIDTH_WEIGHT, self.width_var / (self.width_var + var))
+        self.width += w * (width - self.width)
+        self.width_var = max(self.width_var * var / (self.width_var + var), w * w * var)
+
+
+MIN_WIDTH_WEIGHT = 0.1
+"""Least weight of one frame's width in the tracked width."""
+
+
+@dataclass(frozen=True)
+class FrameLines:
+    """What the vision found in one frame, in the camera frame (the estimator's VpResult)."""
+
+    normals: np.ndarray         # (P, 3) projection plane normals
+    labels: np.ndarray          # (P,) world axis 0/1/2 or -1
+    rays: np.ndarray            # (N, 3) unit rays of the edge pixels
+    point_plane: np.ndarray     # (N,) plane of each edge pixel, -1 none
+    R_cam_world: np.ndarray     # the accepted attitude
+
+
+def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndarray, height_var: float,
+                  tracker: CorridorTracker) -> CorridorPose:
+    """The frame's corridor pose. h = p_odom_cam[2] (the rangefinder height of the camera);
+    the odometry pose places the lines in a fixed frame for the tracker's consistency test."""
+    p = tracker.params
+    R_C_cam, axis, sign = corridor_frame(lines.R_cam_world)
+    tracker.start_frame((axis, sign), R_C_cam @ R_odom_cam.T, p_odom_cam)
+    n_C, rays_C = lines.normals @ R_C_cam.T, lines.rays @ R_C_cam.T
+    h = float(p_odom_cam[2])
+    along_planes = np.flatnonzero(lines.labels == axis)
+    across_planes = np.flatnonzero(lines.labels == 1 - axis)
+    args = (n_C, rays_C, lines.point_plane)
+    floor_sides = _candidates(*args, along_planes, 0, True, h, p)
+    sides = {s: _innermost(floor_sides, s, p) for s in (1.0, -1.0)}
+    seen = {s: c for s, c in sides.items()
+            if c is not None and tracker.track(f"floor{s:+.0f}", 1, c.position, p.side_gate_m)}
+    lateral = _lateral(seen, h, height_var, tracker, _candidates(*args, along_planes, 0, False, 1.0, p))
+    left, right = _span(seen, tracker, lateral[0])
+    end = _end_wall(_candidates(*args, across_planes, 1, True, h, p), left, right, 0.5 * p.side_gate_m)
+    if end is not None and not tracker.track("end", 0, end.position, p.end_gate_ratio * end.position):
+        end = None
+    end_var = end.variance + (end.position / h) ** 2 * height_var if end else UNSEEN
+    opening = _opening(seen, end, tracker.width, p)
+    return CorridorPose(
+        along_axis=axis, along_sign=sign, lateral_m=lateral[0], lateral_var=lateral[1],
+        height_m=h, height_var=height_var,
+        end_m=end.position if end else math.nan, end_var=end_var,
+        opening_m=opening[0], opening_var=opening[1], opening_side=opening[2],
+        width_m=tracker.width if tracker.width is not None else math.nan, width_var=tracker.width_var,
+        lateral_source=lateral[2])
+
+
+def _lateral(seen: dict, h: float, h_var: float, tracker: CorridorTracker,
+             ceiling: list[Candidate]) -> tuple[float, float, str]:
+    """Offset from the centre line (+ left) and its variance: both floor junctions (and the
+    width measured), else one and the tracked width, else the two ceiling junctions (ratios
+    in units of ceiling - h) and the tracked width, else unseen."""
+    W, W_var = tracker.width, tracker.width_var
+    if 1.0 in seen and -1.0 in seen:
+        yl, yr = seen[1.0], seen[-1.0]
+        width = yl.position - yr.position
+        tracker.update_width(width, yl.variance + yr.variance + (width / h) ** 2 * h_var)
+        mid = 0.5 * (yl.position + yr.position)
+        return -mid, 0.25 * (yl.variance + yr.variance) + (mid / h) ** 2 * h_var, "floor_pair"
+    for s, name in ((1.0, "floor_left"), (-1.0, "floor_right")):
+        if s in seen and W is not None:
+            c = seen[s]
+            return s * 0.5 * W - c.position, c.variance + 0.25 * W_var + (c.position / h) ** 2 * h_var, name
+    cl, cr = (_innermost(ceiling, s, tracker.params) for s in (1.0, -1.0))
+    if cl is not None and cr is not None and W is not None:
+        ratio = (cl.position + cr.position) / (2.0 * (cl.position - cr.position))
+        var = W * W * (cl.variance + cr.variance) / (cl.position - cr.position) ** 2 + ratio * ratio * W_var
+        return -W * ratio, var, "ceiling_pair"
+    return math.nan, UNSEEN, "none"
+
+
+def _span(seen: dict, tracker: CorridorTracker, lateral: float) -> tuple[float, float]:
+    """Left and right wall relative to the camera (y in C): seen, or from the tracked width."""
+    W = tracker.width if tracker.width is not None else DEFAULT_SPAN_M
+    lat = lateral if math.isfinite(lateral) else 0.0
+    left = seen[1.0].position if 1.0 in seen else 0.5 * W - lat
+    right = seen[-1.0].position if -1.0 in seen else -0.5 * W - lat
+    return left, right
+
+
+DEFAULT_SPAN_M = 1.2
+"""Span an end-wall line must half cover before any width was measured, metres."""
+
+
+def _opening(seen: dict, end: Candidate | None, width: float | None, p: CorridorParams) -> tuple[float, float, int]:
+    """Where a side junction ends in front of the end wall, by at most a corridor's width and
+    at least end_margin_m: the near edge of the next corridor's opening."""
+    if end is None or width is None:
+        return math.nan, UNSEEN, 0
+    ends = [(c.hi, s) for s, c in seen.items() if end.position - width - p.end_margin_m <= c.hi
+            <= end.position - p.end_margin_m]
+    if not ends:
+        return math.nan, UNSEEN, 0
+    hi, side = min(ends)
+    return hi, end.variance, int(side)
