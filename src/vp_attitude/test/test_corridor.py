@@ -1,0 +1,137 @@
+"""corridor_pose on synthetic labelled planes: offset, height, end wall, opening, furniture, fallbacks."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from scipy.spatial.transform import Rotation
+
+from fisheye_camera.mount import R_BASE_CAM, p_world_cam
+from vp_attitude.corridor import (
+    UNSEEN, CorridorParams, CorridorTracker, FrameLines, corridor_frame, corridor_pose,
+)
+
+W, END, OPEN = 2.4, 40.0, 37.6      # corridor width, end wall, near edge of the left opening (world x)
+SKIRT_IN, SKIRT_UP = 0.015, 0.10    # a skirting board's top edge: 1.5 cm out of the wall, 10 cm up
+CONFIG = Path(__file__).resolve().parents[1] / "config" / "corridor.yaml"
+PARAMS = CorridorParams(**yaml.safe_load(CONFIG.read_text())
+                        ["vp_attitude_node"]["ros__parameters"]["corridor"])
+
+
+def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: bool = True,
+                   end_wall: bool = True) -> list:
+    """(start, end, label) world segments of a corridor along x that turns left at its end."""
+    half = W / 2
+    segs = []
+    for side, on in ((1.0, left_wall), (-1.0, right_wall)):
+        stop = OPEN if side > 0 else END
+        if on:
+            segs.append(([-5.0, side * half, 0.0], [stop, side * half, 0.0], 0))
+            segs.append(([-5.0, side * (half - SKIRT_IN), SKIRT_UP], [stop, side * (half - SKIRT_IN), SKIRT_UP], 0))
+            segs.append(([-5.0, side * half, 1.0], [stop, side * half, 1.0], 0))           # dado rail
+    if end_wall:
+        segs.append(([END, -half, 0.0], [END, half + W, 0.0], 1))                          # end wall junction
+        segs.append(([END - SKIRT_IN, -half, SKIRT_UP], [END - SKIRT_IN, half + W, SKIRT_UP], 1))
+        segs.append(([OPEN, half, 0.0], [OPEN, half + W, 0.0], 1))                         # side corridor's wall
+    for y in (-0.6, 0.0, 0.6):                                                             # floor tiles: 0.5 m pieces
+        segs += [([x, y, 0.0], [x + 0.45, y, 0.0], 0) for x in np.arange(20.0, END, 0.5)]
+    for x in np.arange(20.0, END, 0.5):
+        segs += [([x, y, 0.0], [x, y + 0.45, 0.0], 1) for y in (-1.1, -0.5, 0.1, 0.6)]
+    if furniture:                                                                          # a bench's long floor edge
+        segs.append(([30.0, half - 0.35, 0.0], [36.0, half - 0.35, 0.0], 0))
+    return segs
+
+
+def frame(position, yaw: float = 0.0, noise_deg: float = 0.03, seed: int = 0, **kw) -> tuple:
+    """FrameLines of the corridor seen from base_link at `position`, plus the camera's pose."""
+    rng = np.random.default_rng(seed)
+    R_world_base = Rotation.from_euler("ZYX", [yaw, 0.02, -0.03]).as_matrix()
+    R_cam_world = (R_world_base @ R_BASE_CAM).T
+    cam = p_world_cam(R_world_base, np.asarray(position, float))
+    normals, labels, rays, owner = [], [], [], []
+    for a, b, label in corridor_lines(**kw):
+        pts = np.linspace(a, b, 200) - cam
+        r = pts @ R_cam_world.T
+        r /= np.linalg.norm(r, axis=1, keepdims=True)
+        r = r[r[:, 2] > math.cos(math.radians(92.0))]
+        if len(r) < 20:
+            continue
+        n = np.cross(np.subtract(a, cam), np.subtract(b, cam)) @ R_cam_world.T
+        n = Rotation.from_rotvec(np.radians(noise_deg) * rng.normal(size=3)).apply(n / np.linalg.norm(n))
+        owner += [len(normals)] * len(r)
+        normals.append(n)
+        labels.append(label)
+        rays.append(r)
+    lines = FrameLines(np.array(normals), np.array(labels), np.vstack(rays), np.array(owner), R_cam_world)
+    return lines, cam, R_world_base @ R_BASE_CAM
+
+
+def fly(xs, y=0.2, z=1.5, **kw) -> list:
+    """Corridor poses of a flight along x (the same tracker), odometry = truth."""
+    tracker = CorridorTracker(PARAMS)
+    out = []
+    for k, x in enumerate(xs):
+        lines, cam, R_odom_cam = frame([x, y, z], seed=k, **kw)
+        out.append((corridor_pose(lines, cam, R_odom_cam, 1e-4, tracker), cam))
+    return out
+
+
+def test_offset_height_end_distance_and_opening() -> None:
+    poses = fly([34.0, 34.8, 35.6])
+    first, _ = poses[0]
+    assert first.lateral_source == "none" and first.lateral_var == UNSEEN  # not yet confirmed by a second frame
+    for pose, cam in poses[1:]:
+        assert pose.lateral_source == "floor_pair"
+        assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
+        assert pose.height_m == pytest.approx(cam[2], abs=0.03)
+        assert pose.end_m == pytest.approx(END - cam[0], rel=0.05)
+        assert pose.opening_side == 1 and pose.opening_m == pytest.approx(OPEN - cam[0], abs=0.05)
+        assert pose.width_m == pytest.approx(W, abs=0.03)
+        assert 0.0 < pose.lateral_var < 0.01 ** 2 and 0.0 < pose.end_var < 0.1 ** 2
+
+
+def test_furniture_lines_are_not_taken_for_junctions() -> None:
+    """A long bench edge on the floor near the left wall, in one frame only: the tracker does not
+    confirm it, the offset comes from the right junction and the tracked width."""
+    tracker = CorridorTracker(PARAMS)
+    for k, x in enumerate([33.0, 33.8, 34.6]):
+        lines, cam, R_odom_cam = frame([x, -0.1, 1.4], seed=k, furniture=k == 2)
+        pose = corridor_pose(lines, cam, R_odom_cam, 1e-4, tracker)
+    assert pose.lateral_source == "floor_right"
+    assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
+    assert pose.end_m == pytest.approx(END - cam[0], rel=0.05)
+
+
+def test_missing_wall_lines_fall_back_as_documented() -> None:
+    tracker = CorridorTracker(PARAMS)
+    steps = [dict(), dict(), dict(left_wall=False), dict(left_wall=False, right_wall=False)]
+    sources = []
+    for k, walls in enumerate(steps):
+        lines, cam, R_odom_cam = frame([30.0 + 0.8 * k, 0.3, 1.6], seed=k, **walls)
+        pose = corridor_pose(lines, cam, R_odom_cam, 1e-4, tracker)
+        sources.append(pose.lateral_source)
+        if k == 2:
+            assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
+    assert sources == ["none", "floor_pair", "floor_right", "none"]
+    assert math.isnan(pose.lateral_m) and pose.lateral_var == UNSEEN
+    assert pose.width_m == pytest.approx(W, abs=0.03)  # the width stays tracked
+
+
+def test_unseen_end_wall_and_opening_are_flagged() -> None:
+    """No end wall in view (too far, or hidden): end and opening unseen, the offset still measured."""
+    pose, cam = fly([30.0, 30.8], end_wall=False)[-1]
+    assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
+    assert math.isnan(pose.end_m) and pose.end_var == UNSEEN
+    assert math.isnan(pose.opening_m) and pose.opening_var == UNSEEN and pose.opening_side == 0
+
+
+@pytest.mark.parametrize("yaw, axis, sign", [(0.0, 0, 1.0), (math.pi / 2, 1, 1.0), (-1.4, 1, -1.0), (3.0, 0, -1.0)])
+def test_corridor_frame_follows_the_axis_faced(yaw: float, axis: int, sign: float) -> None:
+    R_cam_world = (Rotation.from_euler("z", yaw).as_matrix() @ R_BASE_CAM).T
+    R_C_cam, got_axis, got_sign = corridor_frame(R_cam_world)
+    assert (got_axis, got_sign) == (axis, sign)
+    forward_C = R_C_cam @ R_BASE_CAM.T[:, 0]
+    assert forward_C[0] == pytest.approx(math.cos(yaw - math.atan2(*(np.eye(3)[axis][[1, 0]] * sign))), abs=1e-9)
