@@ -1,10 +1,17 @@
 """Corridor setpoints from the vanishing-point attitude (seed §4, eqs. 4.1 and 4.2).
 
 Pure Python/numpy: no ROS. The planner keeps a cumulative position setpoint and, at
-every vision instant, advances it by one step along the current corridor axis.
+every vision instant, advances it by one step along the current corridor axis. The
+heading comes from the vision (eq. 4.1) or from the odometry frame's own axes; the lateral
+setpoint is pulled to the centre line the vision's corridor pose places in the odometry
+frame (or left to drift, as in the seed); the turn and the stop (§5.3) come from the
+vision's end-wall distance or from the front range sensor. Between corridor poses the
+centre line and the end wall stay where the last one put them in the odometry frame
+(dead reckoning).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from enum import Enum
 
@@ -30,6 +37,19 @@ class PlannerParams:
     turn: str | None         # 'left' | 'right' | None, from the scene file
     turn_offset_m: float     # distance from the end wall to the next corridor's centre line (half the width)
     align_deg: float         # after the turn, advance (and trust the front range) once the yaw is this close
+    heading_source: str      # 'vision' (eq. 4.1) | 'odometry' (the odometry frame's own axes)
+    lateral_source: str      # 'vision' (centre line from the corridor pose) | 'odometry' (no lateral correction)
+    turn_trigger: str        # 'vision' (end-wall distance of the corridor pose) | 'range' (front range sensor)
+
+
+@dataclass(frozen=True)
+class CorridorFix:
+    """One frame's corridor pose (vp_attitude): metres, None where unseen."""
+
+    along: np.ndarray        # C's x, the corridor axis it was measured along, in the building's frame
+    lateral_m: float | None  # camera's offset from the centre line, + to the left of `along`
+    end_m: float | None      # distance ahead to the end wall
+    camera_offset: np.ndarray  # camera minus base_link position, odometry frame (the pose is the camera's)
 
 
 @dataclass(frozen=True)
@@ -48,6 +68,8 @@ class PlannerCounters:
     accepted: int = 0
     fallbacks: int = 0
     held_without_vision: int = 0
+    corridor_fixes: int = 0        # frames whose corridor pose placed the centre line or the end wall
+    corridor_dead_reckoned: int = 0  # frames that reused the last corridor pose (none usable)
 
 
 def corridor_rotation(R_world_base: np.ndarray, R_base_cam: np.ndarray, R_cam_world_est: np.ndarray) -> np.ndarray:
@@ -64,7 +86,7 @@ def advance_step(R_world_corridor: np.ndarray, axis: np.ndarray, step_m: float) 
 
 @dataclass
 class CorridorPlanner:
-    """Cumulative corridor setpoints; the turn and the stop come from the front range sensor."""
+    """Cumulative corridor setpoints, the turn and the stop."""
 
     params: PlannerParams
     setpoint: np.ndarray | None = None
@@ -74,6 +96,8 @@ class CorridorPlanner:
     aligned: bool = True
     counters: PlannerCounters = field(default_factory=PlannerCounters)
     turn_position: np.ndarray | None = None
+    centre_line: float | None = None   # the current corridor's centre line: lateral coordinate in the odometry frame
+    end_wall: float | None = None      # its end wall: along coordinate in the odometry frame
 
     def __post_init__(self) -> None:
         if self.phase is None:
@@ -96,11 +120,13 @@ class CorridorPlanner:
         R_base_cam: np.ndarray,
         R_cam_world_est: np.ndarray | None,
         range_front: float,
+        corridor: CorridorFix | None = None,
     ) -> Setpoint:
         """One vision update: the new setpoint (eqs. 4.1, 4.2).
 
         `R_cam_world_est` is None for a rejected frame: the last accepted corridor rotation is
-        reused (the seed's fallback); before any accepted frame the vehicle holds.
+        reused (the seed's fallback); before any accepted frame the vehicle holds. `corridor`:
+        this frame's corridor pose, if any.
         """
         c = self.counters
         c.updates += 1
@@ -108,25 +134,23 @@ class CorridorPlanner:
         if self.setpoint is None:
             self.setpoint = np.array([position[0], position[1], self.params.altitude_m])
             self.yaw = heading
-        if R_cam_world_est is not None:
-            c.accepted += 1
-            self.R_world_corridor = corridor_rotation(R_world_base, R_base_cam, R_cam_world_est)
-        elif self.R_world_corridor is not None:
-            c.fallbacks += 1
+        self._update_heading(R_world_base, R_base_cam, R_cam_world_est)
         if self.phase is Phase.COMPLETE:
             return self._current()
         if self.R_world_corridor is None:
             c.held_without_vision += 1
             return self._current()
+        self._place_corridor(position, corridor)
+        ahead = self._distance_ahead(position, range_front)
 
-        if self.phase is Phase.FIRST_CORRIDOR and range_front < self.params.turn_distance_m:
-            self._take_turn(position, range_front)
+        if self.phase is Phase.FIRST_CORRIDOR and ahead < self.params.turn_distance_m:
+            self._take_turn(position, ahead)
             return self._current()
         if not self.aligned:
             if abs(np.angle(np.exp(1j * (heading - self.yaw)))) > np.radians(self.params.align_deg):
                 return self._current()
             self.aligned = True
-        if self.phase is Phase.LAST_CORRIDOR and range_front < self.params.stop_distance_m:
+        if self.phase is Phase.LAST_CORRIDOR and ahead < self.params.stop_distance_m:
             self.phase = Phase.COMPLETE
             self.setpoint = np.array([position[0], position[1], self.params.altitude_m])
             return self._current()
@@ -135,21 +159,70 @@ class CorridorPlanner:
         self.yaw = float(np.arctan2(axis_world[1], axis_world[0]))
         self.setpoint = self.setpoint + advance_step(self.R_world_corridor, self.corridor_axis(), self.params.step_m)
         self.setpoint[2] = self.params.altitude_m
+        if self.params.lateral_source == "vision" and self.centre_line is not None:
+            lateral = self._lateral_axis()
+            self.setpoint[:2] += (self.centre_line - lateral[:2] @ self.setpoint[:2]) * lateral[:2]
         return self._current()
 
-    def _take_turn(self, position: np.ndarray, range_front: float) -> None:
+    def _update_heading(self, R_world_base, R_base_cam, R_cam_world_est) -> None:
+        """R_world_corridor: eq. 4.1 from an accepted frame (kept through rejected ones), or the
+        odometry frame's own axes with heading_source 'odometry'."""
+        if self.params.heading_source == "odometry":
+            self.counters.accepted += R_cam_world_est is not None
+            self.R_world_corridor = np.eye(3)
+        elif R_cam_world_est is not None:
+            self.counters.accepted += 1
+            self.R_world_corridor = corridor_rotation(R_world_base, R_base_cam, R_cam_world_est)
+        elif self.R_world_corridor is not None:
+            self.counters.fallbacks += 1
+
+    def _axes(self) -> tuple[np.ndarray, np.ndarray]:
+        """The current corridor's forward and left axes in the odometry frame, horizontal, unit."""
+        forward = advance_step(self.R_world_corridor, self.corridor_axis(), 1.0)
+        forward /= np.linalg.norm(forward)
+        return forward, np.array([-forward[1], forward[0], 0.0])
+
+    def _lateral_axis(self) -> np.ndarray:
+        return self._axes()[1]
+
+    def _place_corridor(self, position: np.ndarray, fix: CorridorFix | None) -> None:
+        """Centre line and end wall in the odometry frame from a corridor pose measured along the
+        current corridor axis; otherwise they stay where the last one put them."""
+        usable = fix is not None and np.allclose(fix.along, self.corridor_axis()) and (
+            fix.lateral_m is not None or fix.end_m is not None)
+        if not usable:
+            self.counters.corridor_dead_reckoned += self.centre_line is not None or self.end_wall is not None
+            return
+        self.counters.corridor_fixes += 1
+        forward, left = self._axes()
+        camera = position + fix.camera_offset
+        if fix.lateral_m is not None:
+            self.centre_line = float(left @ camera) - fix.lateral_m
+        if fix.end_m is not None:
+            self.end_wall = float(forward @ camera) + fix.end_m
+
+    def _distance_ahead(self, position: np.ndarray, range_front: float) -> float:
+        """To the end wall: the front range, or the vision's end wall (inf before it was seen)."""
+        if self.params.turn_trigger == "range":
+            return range_front
+        if self.end_wall is None:
+            return math.inf
+        return self.end_wall - float(self._axes()[0] @ position)
+
+    def _take_turn(self, position: np.ndarray, ahead: float) -> None:
         """Put the setpoint on the next corridor's centre line, turn the yaw by 90 deg and switch axis
         (seed §5.3). The advance along the new axis waits until the vehicle faces it: the corner is
         not cut, and the front range looks down the new corridor before it can end the mission."""
-        forward = advance_step(self.R_world_corridor, np.array([1.0, 0.0, 0.0]), 1.0)
-        forward /= np.linalg.norm(forward)
-        along = float(forward @ (position - self.setpoint)) + range_front - self.params.turn_offset_m
+        forward = self._axes()[0]
+        along = float(forward @ (position - self.setpoint)) + ahead - self.params.turn_offset_m
         self.setpoint = self.setpoint + along * forward
         turned = self.R_world_corridor @ self.corridor_axis_after_turn()
         self.yaw = float(np.arctan2(turned[1], turned[0]))
         self.turn_position = np.asarray(position, dtype=float).copy()
         self.phase = Phase.LAST_CORRIDOR
         self.aligned = False
+        self.end_wall = None
+        self.centre_line = float(self._lateral_axis() @ self.setpoint)
 
     def _current(self) -> Setpoint:
         return Setpoint(self.setpoint.copy(), self.yaw)

@@ -3,14 +3,17 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from setpoint_planner.planner import CorridorPlanner, Phase, PlannerParams, advance_step, corridor_rotation
+from setpoint_planner.planner import (
+    CorridorFix, CorridorPlanner, Phase, PlannerParams, advance_step, corridor_rotation,
+)
 
 R_BASE_CAM = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
 
 
-def params(turn="left"):
+def params(turn="left", heading="vision", lateral="odometry", trigger="range"):
     return PlannerParams(step_m=1.0, altitude_m=1.5, turn_distance_m=2.5, stop_distance_m=2.5,
-                         turn=turn, turn_offset_m=1.2, align_deg=15.0)
+                         turn=turn, turn_offset_m=1.2, align_deg=15.0,
+                         heading_source=heading, lateral_source=lateral, turn_trigger=trigger)
 
 
 def perfect_vision(R_world_base):
@@ -102,3 +105,67 @@ def test_stop_at_the_end_of_the_last_corridor_holds_position():
     np.testing.assert_allclose(sp.position, [67.6, 0.1, 1.5])
     again = planner.advance_setpoint(np.array([67.7, 0.1, 1.5]), R_wb, R_BASE_CAM, perfect_vision(R_wb), 2.3)
     np.testing.assert_allclose(again.position, sp.position)
+
+
+def fix(lateral=None, end=None, along=(1.0, 0.0, 0.0)):
+    return CorridorFix(np.array(along), lateral, end, np.zeros(3))
+
+
+def test_vision_lateral_pulls_the_setpoint_to_the_centre_line_despite_a_yaw_error():
+    """A 2 deg yaw error tilts every step (eq. 4.2); the corridor pose's centre line cancels it."""
+    err = Rotation.from_euler("z", np.radians(2.0)).as_matrix()
+    drift, centred = CorridorPlanner(params()), CorridorPlanner(params(lateral="vision"))
+    for k in range(10):
+        p = np.array([float(k), 0.3, 1.5])  # the vehicle is 0.3 m left of the centre line y = 0
+        a = drift.advance_setpoint(p, np.eye(3), R_BASE_CAM, perfect_vision(np.eye(3)) @ err, 30.0, fix(0.3))
+        b = centred.advance_setpoint(p, np.eye(3), R_BASE_CAM, perfect_vision(np.eye(3)) @ err, 30.0, fix(0.3))
+    assert a.position[1] == pytest.approx(0.3 + 10 * np.sin(np.radians(2.0)), abs=1e-9)
+    # On the centre line as the tilted vision axis sees it, one step ahead of the vehicle: it does not grow.
+    s, c = np.sin(np.radians(2.0)), np.cos(np.radians(2.0))
+    assert b.position[1] == pytest.approx(((b.position[0] - 9.0) * s + 0.3 * c - 0.3) / c, abs=1e-9)
+    assert abs(b.position[1]) < 0.04
+    assert centred.counters.corridor_fixes == 10
+
+
+def test_frames_without_a_corridor_pose_dead_reckon_from_the_last_one():
+    planner = CorridorPlanner(params(lateral="vision", trigger="vision"))
+    R = np.eye(3)
+    planner.advance_setpoint(np.array([30.0, 0.1, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.1, 7.0))
+    # No corridor pose (and a fix along another axis, as in mid-turn): centre line and end wall stay.
+    planner.advance_setpoint(np.array([31.0, 0.2, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, None)
+    sp = planner.advance_setpoint(np.array([32.0, 0.2, 1.5]), R, R_BASE_CAM, None, np.inf,
+                                  fix(0.5, 1.0, along=(0.0, 1.0, 0.0)))
+    assert planner.counters.corridor_dead_reckoned == 2 and planner.counters.corridor_fixes == 1
+    assert sp.position[1] == pytest.approx(0.0, abs=1e-9)
+    assert planner.end_wall == pytest.approx(37.0) and planner.phase is Phase.FIRST_CORRIDOR
+
+
+@pytest.mark.parametrize("turn, sign", [("left", 1.0), ("right", -1.0)])
+def test_vision_trigger_takes_the_turn_and_stops_from_the_end_wall_distance(turn, sign):
+    planner = CorridorPlanner(params(turn, lateral="vision", trigger="vision"))
+    R = np.eye(3)
+    planner.advance_setpoint(np.array([36.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 0.1, fix(0.0, 4.0))
+    assert planner.phase is Phase.FIRST_CORRIDOR  # the range (0.1 m) is not used
+    sp = planner.advance_setpoint(np.array([37.6, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0)
+    assert planner.phase is Phase.LAST_CORRIDOR  # 2.4 m from the end wall by dead reckoning
+    np.testing.assert_allclose(sp.position, [38.8, 0.0, 1.5], atol=1e-9)
+    R_turned = Rotation.from_euler("z", sign * np.pi / 2).as_matrix()
+    new_axis = (0.0, sign, 0.0)
+    planner.advance_setpoint(np.array([38.8, 0.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned), 0.1,
+                             fix(0.05, 10.0, along=new_axis))
+    assert planner.phase is Phase.LAST_CORRIDOR and planner.centre_line == pytest.approx(-sign * 38.8 - 0.05)
+    sp = planner.advance_setpoint(np.array([38.8, sign * 8.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned),
+                                  0.1, None)
+    assert planner.phase is Phase.COMPLETE  # 2.0 m from the new end wall, under stop_distance_m
+    np.testing.assert_allclose(sp.position, [38.8, sign * 8.0, 1.5])
+
+
+def test_odometry_heading_ignores_the_vision():
+    """heading_source odometry: the advance follows the odometry frame's x, whatever the vision says."""
+    planner = CorridorPlanner(params(heading="odometry"))
+    err = Rotation.from_euler("z", np.radians(3.0)).as_matrix()
+    R_wb = Rotation.from_euler("z", np.radians(1.0)).as_matrix()
+    planner.advance_setpoint(np.zeros(3), R_wb, R_BASE_CAM, None, 30.0)
+    sp = planner.advance_setpoint(np.zeros(3), R_wb, R_BASE_CAM, perfect_vision(R_wb) @ err, 30.0)
+    np.testing.assert_allclose(sp.position, [2.0, 0.0, 1.5], atol=1e-12)
+    assert sp.yaw == 0.0 and planner.counters.held_without_vision == 0
