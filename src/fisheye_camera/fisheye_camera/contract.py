@@ -14,6 +14,7 @@ CAMERA_INFO = "/fisheye/camera_info"
 VP_POSE = "/vp_attitude/pose"
 VP_STATUS = "/vp_attitude/status"
 VP_DEBUG_IMAGE = "/vp_attitude/debug_image"
+VP_CORRIDOR = "/vp_attitude/corridor"
 SETPOINT = "/setpoint"
 DIAGNOSTICS = "/diagnostics"
 
@@ -26,6 +27,14 @@ RENDER_STATUS = "render_node: frame"
 PLANNER_STATUS = "planner_node: mission"
 VISION_FRAME_STATUS = "vp_attitude_node: frame"
 VISION_COUNTERS_STATUS = "vp_attitude_node: counters"
+VISION_CORRIDOR_STATUS = "vp_attitude_node: corridor"
+
+CORRIDOR_FRAMES = {"corridor_+x": (0, 1.0), "corridor_-x": (0, -1.0), "corridor_+y": (1, 1.0), "corridor_-y": (1, -1.0)}
+"""/vp_attitude/corridor's header.frame_id: the world axis (0 x, 1 y) and sign of the corridor
+frame's x (docs/INTERFACES.md, "Corridor pose")."""
+CORRIDOR_END, CORRIDOR_LATERAL, CORRIDOR_HEIGHT = 0, 7, 14
+CORRIDOR_OPENING, CORRIDOR_OPENING_SIDE, CORRIDOR_WIDTH = 21, 28, 35
+"""/vp_attitude/corridor: the covariance index holding each quantity's variance (-1: unseen)."""
 
 NS_PER_S = 1_000_000_000
 

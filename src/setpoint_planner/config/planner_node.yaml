@@ -3,6 +3,9 @@ planner_node:
     scene: two_corridors        # scene name or path (fisheye_render scene file): turn direction and width
     step_m: 1.0                 # s of eq. 4.2: advance per vision update, metres
     altitude_m: 1.5             # held altitude z*, metres
-    turn_distance_m: 2.5        # /range/front below this (first corridor): take the turn, metres
-    stop_distance_m: 2.5        # /range/front below this (last corridor): hold, mission complete, metres
-    align_deg: 15.0             # after the turn: advance (and trust /range/front) once the yaw is this close, degrees
+    turn_distance_m: 2.5        # end wall closer than this (first corridor): take the turn, metres
+    stop_distance_m: 2.5        # end wall closer than this (last corridor): hold, mission complete, metres
+    align_deg: 15.0             # after the turn: advance (and trust the end-wall distance) once the yaw is this close, degrees
+    heading_source: vision      # vision: advance along the vanishing-point corridor axis (eq. 4.1) | odometry: along the odometry frame's axes
+    lateral_source: vision      # vision: setpoint pulled to the centre line of /vp_attitude/corridor | odometry: no lateral correction (the seed)
+    turn_trigger: vision        # vision: end-wall distance of /vp_attitude/corridor | range: /range/front

@@ -1,34 +1,26 @@
 """planner_node: answers every vision instant with a /setpoint (INTERFACES.md lockstep)."""
 from __future__ import annotations
 
-import os
+import math
 
 import numpy as np
 import rclpy
-import yaml
-from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Odometry
-from rclpy.executors import ExternalShutdownException
-from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
 from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import Range
 
-from fisheye_camera.mount import R_BASE_CAM
 from corridor_world.scene import load_scene
-from setpoint_planner.planner import CorridorPlanner, Phase, PlannerParams
+from fisheye_camera import contract
+from fisheye_camera.mount import R_BASE_CAM, WORLD_FRAME, p_world_cam
+from fisheye_camera.ros import QOS, declare_from_yaml, spin, stamp_ns
+from setpoint_planner.planner import CorridorFix, CorridorPlanner, Phase, PlannerParams
 
-QOS = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
-RENDER_FRAME_STATUS = "render_node: frame"
-
-
-def stamp_ns(stamp) -> int:
-    """builtin_interfaces/Time as integer nanoseconds."""
-    return stamp.sec * 1_000_000_000 + stamp.nanosec
+SOURCES = {"heading_source": ("vision", "odometry"), "lateral_source": ("vision", "odometry"),
+           "turn_trigger": ("vision", "range")}
 
 
 def quaternion_matrix(q) -> np.ndarray:
@@ -36,35 +28,55 @@ def quaternion_matrix(q) -> np.ndarray:
     return Rotation.from_quat([q.x, q.y, q.z, q.w]).as_matrix()
 
 
+def corridor_fix(msg: PoseWithCovarianceStamped, camera_offset: np.ndarray) -> CorridorFix | None:
+    """The planner's view of a /vp_attitude/corridor message (None: unknown corridor frame)."""
+    if msg.header.frame_id not in contract.CORRIDOR_FRAMES:
+        return None
+    axis, sign = contract.CORRIDOR_FRAMES[msg.header.frame_id]
+    along = np.zeros(3)
+    along[axis] = sign
+    cov = msg.pose.covariance
+
+    def seen(index: int, value: float) -> float | None:
+        return float(value) if cov[index] >= 0.0 and math.isfinite(value) else None
+
+    position = msg.pose.pose.position
+    return CorridorFix(along, seen(contract.CORRIDOR_LATERAL, position.y), seen(contract.CORRIDOR_END, position.x),
+                       camera_offset)
+
+
 class PlannerNode(Node):
     """Maps /vp_attitude, /odom and /range/front onto CorridorPlanner and publishes /setpoint."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__("planner_node", **kwargs)
-        path = os.path.join(get_package_share_directory("setpoint_planner"), "config", "planner_node.yaml")
-        with open(path) as f:
-            defaults = yaml.safe_load(f)["planner_node"]["ros__parameters"]
-        self.declare_parameters("", list(defaults.items()))
-        p = {name: self.get_parameter(name).value for name in defaults}
+        p = declare_from_yaml(self, "setpoint_planner")
+        for name, allowed in SOURCES.items():
+            if p[name] not in allowed:
+                raise ValueError(f"{name} must be one of {allowed}, not {p[name]!r}")
         scene = load_scene(p["scene"])
         self.planner = CorridorPlanner(PlannerParams(
             step_m=p["step_m"], altitude_m=p["altitude_m"], turn_distance_m=p["turn_distance_m"],
             stop_distance_m=p["stop_distance_m"], turn=scene.turn, turn_offset_m=scene.width / 2,
-            align_deg=p["align_deg"]))
+            align_deg=p["align_deg"], heading_source=p["heading_source"], lateral_source=p["lateral_source"],
+            turn_trigger=p["turn_trigger"]))
+        self.needs_corridor = "vision" in (p["lateral_source"], p["turn_trigger"])
         self.odom_raw: bytes | None = None
         self.range_raw: bytes | None = None
-        self.poses: dict[int, np.ndarray] = {}
-        self.awaiting_pose: set[int] = set()
+        self.frames: dict[int, dict] = {}  # per vision instant: "accepted", "R", "corridor" as they come
         self.answered: set[int] = set()
-        self.setpoint_pub = self.create_publisher(PoseStamped, "/setpoint", QOS)
-        self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", QOS)
+        self.setpoint_pub = self.create_publisher(PoseStamped, contract.SETPOINT, QOS)
+        self.diag_pub = self.create_publisher(DiagnosticArray, contract.DIAGNOSTICS, QOS)
         # 100 Hz streams, of which only the sample at each vision instant is used: kept serialised.
-        self.create_subscription(Odometry, "/odom", self.on_odom, QOS, raw=True)
-        self.create_subscription(Range, "/range/front", self.on_range, QOS, raw=True)
-        self.create_subscription(PoseStamped, "/vp_attitude/pose", self.on_pose, QOS)
-        self.create_subscription(DiagnosticArray, "/vp_attitude/status", self.on_status, QOS)
-        self.create_subscription(DiagnosticArray, "/diagnostics", self.on_diagnostics, QOS)
-        self.get_logger().info(f"planner on scene '{scene.name}' (turn {scene.turn}), step {p['step_m']} m")
+        self.create_subscription(Odometry, contract.ODOM, self.on_odom, QOS, raw=True)
+        self.create_subscription(Range, contract.RANGE_FRONT, self.on_range, QOS, raw=True)
+        self.create_subscription(PoseStamped, contract.VP_POSE, self.on_pose, QOS)
+        self.create_subscription(PoseWithCovarianceStamped, contract.VP_CORRIDOR, self.on_corridor, QOS)
+        self.create_subscription(DiagnosticArray, contract.VP_STATUS, self.on_status, QOS)
+        self.create_subscription(DiagnosticArray, contract.DIAGNOSTICS, self.on_diagnostics, QOS)
+        self.get_logger().info(
+            f"planner on scene '{scene.name}' (turn {scene.turn}), step {p['step_m']} m, heading "
+            f"{p['heading_source']}, lateral {p['lateral_source']}, turn trigger {p['turn_trigger']}")
 
     def on_odom(self, raw: bytes) -> None:
         self.odom_raw = raw
@@ -73,48 +85,53 @@ class PlannerNode(Node):
         self.range_raw = raw
 
     def on_pose(self, msg: PoseStamped) -> None:
-        t = stamp_ns(msg.header.stamp)
-        self.poses[t] = quaternion_matrix(msg.pose.orientation)
-        if t in self.awaiting_pose:
-            self.awaiting_pose.discard(t)
-            self.answer(msg.header.stamp, self.poses.pop(t))
+        self._collect(msg.header.stamp, R=quaternion_matrix(msg.pose.orientation))
+
+    def on_corridor(self, msg: PoseWithCovarianceStamped) -> None:
+        self._collect(msg.header.stamp, corridor=msg)
 
     def on_status(self, msg: DiagnosticArray) -> None:
-        t = stamp_ns(msg.header.stamp)
-        if msg.status and msg.status[0].level == DiagnosticStatus.OK:
-            if t in self.poses:
-                self.answer(msg.header.stamp, self.poses.pop(t))
-            else:
-                self.awaiting_pose.add(t)
-        else:
-            self.answer(msg.header.stamp, None)
+        self._collect(msg.header.stamp, accepted=bool(msg.status) and msg.status[0].level == DiagnosticStatus.OK)
 
     def on_diagnostics(self, msg: DiagnosticArray) -> None:
         """A failed render still gets its setpoint: a rejected frame for that instant."""
         for status in msg.status:
-            if status.name == RENDER_FRAME_STATUS and status.level == DiagnosticStatus.ERROR:
-                self.answer(msg.header.stamp, None)
+            if status.name == contract.RENDER_STATUS and status.level == DiagnosticStatus.ERROR:
+                self._collect(msg.header.stamp, accepted=False)
 
-    def answer(self, stamp, R_cam_world: np.ndarray | None) -> None:
-        """Publish the setpoint for the vision instant `stamp`, once."""
+    def _collect(self, stamp, **parts) -> None:
+        """An accepted frame is answered once its pose (and corridor pose, if used) came too."""
         t = stamp_ns(stamp)
         if t in self.answered:
             return
+        frame = self.frames.setdefault(t, {})
+        frame.update(parts)
+        if "accepted" not in frame:
+            return
+        if not frame["accepted"]:
+            return self.answer(stamp, None, None)
+        if "R" in frame and ("corridor" in frame or not self.needs_corridor):
+            self.answer(stamp, frame["R"], frame.get("corridor"))
+
+    def answer(self, stamp, R_cam_world: np.ndarray | None, corridor: PoseWithCovarianceStamped | None) -> None:
+        """Publish the setpoint for the vision instant `stamp`, once."""
+        t = stamp_ns(stamp)
         if self.odom_raw is None:
             self.get_logger().warning("no /odom yet: cannot answer this vision instant")
             return
         self.answered.add(t)
-        self.poses = {k: v for k, v in self.poses.items() if k > t}
+        self.frames = {k: v for k, v in self.frames.items() if k > t}
         pose = deserialize_message(self.odom_raw, Odometry).pose.pose
         range_front = deserialize_message(self.range_raw, Range).range if self.range_raw else float("inf")
         position = np.array([pose.position.x, pose.position.y, pose.position.z])
+        R_world_base = quaternion_matrix(pose.orientation)
+        fix = None if corridor is None else corridor_fix(corridor, p_world_cam(R_world_base, position) - position)
         was_complete = self.planner.phase is Phase.COMPLETE
         was_first = self.planner.phase is Phase.FIRST_CORRIDOR
-        sp = self.planner.advance_setpoint(position, quaternion_matrix(pose.orientation), R_BASE_CAM,
-                                           R_cam_world, range_front)
+        sp = self.planner.advance_setpoint(position, R_world_base, R_BASE_CAM, R_cam_world, range_front, fix)
         msg = PoseStamped()
         msg.header.stamp = stamp
-        msg.header.frame_id = "world"
+        msg.header.frame_id = WORLD_FRAME
         msg.pose.position.x, msg.pose.position.y, msg.pose.position.z = (float(v) for v in sp.position)
         msg.pose.orientation.z = float(np.sin(sp.yaw / 2))
         msg.pose.orientation.w = float(np.cos(sp.yaw / 2))
@@ -127,12 +144,17 @@ class PlannerNode(Node):
 
     def publish_diagnostics(self, stamp) -> None:
         c = self.planner.counters
+        pp = self.planner.params
         complete = self.planner.phase is Phase.COMPLETE
         turn = self.planner.turn_position
         values = {"phase": self.planner.phase.value, "updates": c.updates, "accepted": c.accepted,
                   "fallbacks": c.fallbacks, "held_without_vision": c.held_without_vision,
-                  "turn_position": "" if turn is None else " ".join(f"{v:.3f}" for v in turn)}
-        status = DiagnosticStatus(level=DiagnosticStatus.OK, name="planner_node: mission",
+                  "corridor_fixes": c.corridor_fixes, "corridor_dead_reckoned": c.corridor_dead_reckoned,
+                  "turn_position": "" if turn is None else " ".join(f"{v:.3f}" for v in turn),
+                  "heading_source": pp.heading_source, "lateral_source": pp.lateral_source,
+                  "turn_trigger": pp.turn_trigger, "turn_distance_m": pp.turn_distance_m,
+                  "stop_distance_m": pp.stop_distance_m}
+        status = DiagnosticStatus(level=DiagnosticStatus.OK, name=contract.PLANNER_STATUS,
                                   message="mission complete" if complete else "flying",
                                   hardware_id="setpoint_planner",
                                   values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
@@ -143,14 +165,4 @@ class PlannerNode(Node):
 
 def main(args=None) -> None:
     rclpy.init(args=args)
-    node = PlannerNode()
-    try:
-        executor = EventsExecutor()  # why not rclpy.spin: see the README, 'CPU per message'
-        executor.add_node(node)
-        while rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    spin(PlannerNode())
