@@ -1,6 +1,5 @@
 planner_node:
   ros__parameters:
-    scene: two_corridors        # scene name or path (fisheye_render scene file): turn direction and width
     step_m: 1.0                 # s of eq. 4.2: advance per vision update, metres
     altitude_m: 1.5             # held altitude z*, metres
     turn_distance_m: 2.5        # end wall closer than this (first corridor): take the turn, metres

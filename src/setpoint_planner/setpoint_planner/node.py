@@ -50,7 +50,7 @@ class PlannerNode(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__("planner_node", **kwargs)
-        p = declare_from_yaml(self, "setpoint_planner")
+        p = declare_from_yaml(self, "setpoint_planner", run=("scene",))
         for name, allowed in SOURCES.items():
             if p[name] not in allowed:
                 raise ValueError(f"{name} must be one of {allowed}, not {p[name]!r}")

@@ -65,6 +65,13 @@ class CorridorPose:
     width_var: float
     lateral_source: str         # "floor_pair", "floor_left", "floor_right", "ceiling_pair" or "none"
 
+    @classmethod
+    def unseen(cls, R_cam_world: np.ndarray) -> CorridorPose:
+        """Nothing placed (no metric cue): every quantity unseen."""
+        _, axis, sign = corridor_frame(R_cam_world)
+        nan = math.nan
+        return cls(axis, sign, nan, UNSEEN, nan, UNSEEN, nan, UNSEEN, nan, UNSEEN, 0, nan, UNSEEN, "none")
+
 
 @dataclass
 class Candidate:

@@ -21,6 +21,7 @@ from sensor_msgs.msg import CameraInfo, Image
 
 from fisheye_camera.camera import FisheyeModel
 
+from .corridor_ros import CorridorPublisher
 from .estimator import REJECT_REASONS, VpResult, draw_debug, estimate_attitude, frame_rng
 from .params import NODE_NAME, VpParams, load_parameter_dict
 from .prediction import AttitudePredictor, camera_from_base
@@ -77,6 +78,7 @@ class VpAttitudeNode(Node):
         self.pub_status = self.create_publisher(DiagnosticArray, "/vp_attitude/status", QOS)
         self.pub_debug = self.create_publisher(Image, "/vp_attitude/debug_image", QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", QOS)
+        self.corridor = CorridorPublisher(self)
         self.create_subscription(CameraInfo, "/fisheye/camera_info", self._on_camera_info, QOS)
         self.create_subscription(Odometry, "/odom", self._on_odom, QOS, raw=True)
         self.create_subscription(Image, "/fisheye/image_raw", self._on_image, QOS)
@@ -159,6 +161,8 @@ class VpAttitudeNode(Node):
         if result.reason == "black_image":
             self.get_logger().warning("all-black image: nothing to estimate from")
         if result.accepted:
+            raw = lookup(self.odom, t_ns)
+            self.corridor.publish(msg.header, result, model, None if raw is None else deserialize_message(raw, Odometry))
             self.pub_pose.publish(self._pose(msg, result.R_cam_world))
         self._publish_status(msg, result.reason, result)
         if self.pub_debug.get_subscription_count() > 0:
