@@ -1,4 +1,5 @@
-"""Every node in one process flies test_turn: progress, the turn, no crash, and a complete bag."""
+"""Every node in one process flies test_turn: progress, the turn and the stop from the vision's corridor
+pose with the range sensor off, no crash, and a complete bag."""
 import time
 from collections import Counter
 
@@ -26,7 +27,8 @@ def params(**values):
 
 @pytest.fixture
 def flight(ros, tmp_path):
-    """Fly test_turn at 320x240 until the mission completes (or 120 s of wall time)."""
+    """Fly test_turn at 320x240 until the mission completes (or 120 s of wall time). The range
+    sensor is off: with range_max_m 0.1 m every /range/front reading is +inf."""
     ctx, executor, nodes = ros
     import rclpy
 
@@ -38,7 +40,8 @@ def flight(ros, tmp_path):
     planner = PlannerNode(context=ctx, parameter_overrides=[SIM, *params(scene="test_turn")])
     vision = VpAttitudeNode(context=ctx, parameter_overrides=[SIM])
     render = RenderNode(context=ctx, parameter_overrides=[SIM, *params(scene="test_turn", width=320, height=240)])
-    dynamics = DynamicsNode(context=ctx, parameter_overrides=params(scene="test_turn", startup_settle_s=0.5))
+    dynamics = DynamicsNode(context=ctx, parameter_overrides=params(scene="test_turn", startup_settle_s=0.5,
+                                                                      range_max_m=0.1))
     for node in (counter, recorder, planner, vision, render, dynamics):
         executor.add_node(node)
         nodes.append(node)
@@ -58,11 +61,14 @@ def test_flies_through_the_turn_and_records_everything(flight):
     assert not dynamics.crashed
     assert planner.planner.phase is Phase.COMPLETE
     assert planner.planner.turn_position is not None
+    assert planner.planner.params.turn_trigger == "vision" and planner.planner.params.lateral_source == "vision"
     x, y, _ = dynamics.sim.state[:3]
-    # test_turn: 8 m along x, then 6 m along +y; the stop comes 2.5 m before the end wall.
-    assert 6.0 < x < 7.6 and 2.8 < y < 4.2
+    # test_turn: 8 m along x, then 6 m along +y; the stop comes 2.5 m before the end wall, give or
+    # take one vision step (1 m) and the end-wall distance's error at 320x240 (up to 10 %).
+    assert 6.0 < x < 7.6 and 2.8 < y < 5.0
     c = planner.planner.counters
     assert c.updates >= 9 and c.accepted >= 0.7 * c.updates  # the seed: most vision errors at the corner
+    assert c.corridor_fixes >= 0.6 * c.updates
 
     with AnyReader([bag], default_typestore=get_typestore(Stores.ROS2_JAZZY)) as reader:
         counts = {conn.topic: conn.msgcount for conn in reader.connections}

@@ -6,6 +6,7 @@ from pathlib import Path
 import matplotlib
 import numpy as np
 
+from corridor_bringup.corridor_report import plot_corridor_errors
 from corridor_bringup.run_data import RunData
 from corridor_world.scene import Scene
 
@@ -36,11 +37,12 @@ def plot_trajectory(run: RunData, scene: Scene, path: Path) -> None:
 
 
 def plot_errors(run: RunData, scene: Scene, path: Path, attitude: tuple[np.ndarray, np.ndarray],
-                odometry: tuple[np.ndarray, np.ndarray, np.ndarray]) -> None:
-    """The vision's attitude error, the lateral deviation, and the odometry's yaw and position
-    errors, against sim time."""
+                odometry: tuple[np.ndarray, np.ndarray, np.ndarray],
+                corridor: tuple[np.ndarray, np.ndarray] = (np.zeros(0), np.zeros((0, 4)))) -> None:
+    """The vision's attitude error, the lateral deviation, the odometry's yaw and position
+    errors, and the corridor pose's errors, against sim time."""
     t_err, err = attitude
-    fig, (a1, a2, a3) = plt.subplots(3, 1, figsize=(10, 8), sharex=True)
+    fig, (a1, a2, a3, a4) = plt.subplots(4, 1, figsize=(10, 10), sharex=True)
     a1.plot(t_err, err, "b.-", label="accepted estimates")
     rejected = run.vision_t[~run.vision_accepted]
     if len(rejected):
@@ -55,8 +57,9 @@ def plot_errors(run: RunData, scene: Scene, path: Path, attitude: tuple[np.ndarr
     a3b = a3.twinx()
     a3b.plot(t_odom, pos_err, "g-", label="position error [m]")
     a3b.set_ylabel("position error [m]", color="g")
-    a3.set_xlabel("sim time [s]")
-    for a in (a1, a2, a3):
+    plot_corridor_errors(a4, *corridor)
+    a4.set_xlabel("sim time [s]")
+    for a in (a1, a2, a3, a4):
         a.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=110)

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from corridor_bringup.corridor_report import corridor_summary
 from corridor_bringup.run_data import RunData, read_run
 from corridor_bringup.run_plots import plot_errors, plot_trajectory
 from corridor_world.scene import Scene, load_scene
@@ -108,10 +109,11 @@ def write_report(bag: Path, scene_name: str, crashed: bool = False, **extra) -> 
     bag = Path(bag)
     scene = load_scene(scene_name)
     run = read_run(bag)
-    summary = _strict(summarize(run, scene, crashed, **extra))
+    corridor_keys, corridor_errors = corridor_summary(bag, run, scene)
+    summary = _strict(summarize(run, scene, crashed, **corridor_keys, **extra))
     write_summary(bag / "summary.json", summary)
     plot_trajectory(run, scene, bag / "trajectory.png")
-    plot_errors(run, scene, bag / "errors.png", attitude_errors_deg(run), odometry_errors(run))
+    plot_errors(run, scene, bag / "errors.png", attitude_errors_deg(run), odometry_errors(run), corridor_errors)
     return summary
 
 

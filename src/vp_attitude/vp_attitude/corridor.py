@@ -135,12 +135,15 @@ def _innermost(cands: list[Candidate], side: float, p: CorridorParams) -> Candid
     return _cluster(own, 0.5 * p.side_gate_m) if own else None
 
 
-def _end_wall(cands: list[Candidate], left: float, right: float, tol: float) -> Candidate | None:
-    """The end wall's floor junction: the nearest across line ahead spanning half the corridor."""
+def _end_wall(cands: list[Candidate], left: float, right: float, side_end: float | None,
+              tol: float) -> Candidate | None:
+    """The end wall's floor junction: of the across lines ahead spanning half the corridor, the
+    one nearest where the side junctions end (the corner; the nearest, if none was seen). A
+    skirting's top edge, taken for a floor line, lies beyond the end wall by h / (h - its height)."""
     half = 0.5 * (left - right)
-    wide = sorted((c for c in cands if c.position > 0.0 and min(c.hi, left) - max(c.lo, right) >= half),
-                  key=lambda c: c.position)
-    return _cluster(wide, tol) if wide else None
+    wide = [c for c in cands if c.position > 0.0 and min(c.hi, left) - max(c.lo, right) >= half]
+    ref = side_end if side_end is not None else 0.0
+    return _cluster(sorted(wide, key=lambda c: abs(c.position - ref)), tol) if wide else None
 
 
 @dataclass
@@ -242,7 +245,8 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
             if c is not None and tracker.track(f"floor{s:+.0f}", 1, c.position, p.side_gate_m)}
     lateral = _lateral(seen, h, height_var, tracker, _candidates(*args, along_planes, 0, False, 1.0, p))
     left, right = _span(seen, tracker, lateral[0])
-    end = _end_wall(_candidates(*args, across_planes, 1, True, h, p), left, right, 0.5 * p.side_gate_m)
+    side_end = max((c.hi for c in seen.values()), default=None)
+    end = _end_wall(_candidates(*args, across_planes, 1, True, h, p), left, right, side_end, 0.5 * p.side_gate_m)
     if end is not None and not tracker.track("end", 0, end.position, p.end_gate_ratio * end.position):
         end = None
     end_var = end.variance + (end.position / h) ** 2 * height_var if end else UNSEEN
