@@ -22,7 +22,7 @@ PARAMS = CorridorParams(**yaml.safe_load(CONFIG.read_text())
 
 
 def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: bool = True,
-                   end_wall: bool = True) -> list:
+                   end_wall: bool = True, end_junction: bool = True) -> list:
     """(start, end, label) world segments of a corridor along x that turns left at its end."""
     half = W / 2
     segs = []
@@ -32,8 +32,9 @@ def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: 
             segs.append(([-5.0, side * half, 0.0], [stop, side * half, 0.0], 0))
             segs.append(([-5.0, side * (half - SKIRT_IN), SKIRT_UP], [stop, side * (half - SKIRT_IN), SKIRT_UP], 0))
             segs.append(([-5.0, side * half, 1.0], [stop, side * half, 1.0], 0))           # dado rail
-    if end_wall:
+    if end_wall and end_junction:
         segs.append(([END, -half, 0.0], [END, half + W, 0.0], 1))                          # end wall junction
+    if end_wall:
         segs.append(([END - SKIRT_IN, -half, SKIRT_UP], [END - SKIRT_IN, half + W, SKIRT_UP], 1))
         segs.append(([OPEN, half, 0.0], [OPEN, half + W, 0.0], 1))                         # side corridor's wall
     for y in (-0.6, 0.0, 0.6):                                                             # floor tiles: 0.5 m pieces
@@ -91,6 +92,13 @@ def test_offset_height_end_distance_and_opening() -> None:
         assert pose.opening_side == 1 and pose.opening_m == pytest.approx(OPEN - cam[0], abs=0.05)
         assert pose.width_m == pytest.approx(W, abs=0.03)
         assert 0.0 < pose.lateral_var < 0.01 ** 2 and 0.0 < pose.end_var < 0.1 ** 2
+
+
+def test_an_unresolved_end_junction_is_taken_at_the_corner_not_at_the_skirting():
+    """Only the end wall's skirting edge is seen (as at 320x240): taken for a floor line it lies
+    h / (h - 0.1) beyond the wall; the side junction's end (the corner) gives the distance."""
+    for pose, cam in fly([34.0, 34.8, 35.6], end_junction=False)[1:]:
+        assert pose.end_m == pytest.approx(END - cam[0], rel=0.02)
 
 
 def test_furniture_lines_are_not_taken_for_junctions() -> None:

@@ -138,12 +138,25 @@ def _innermost(cands: list[Candidate], side: float, p: CorridorParams) -> Candid
 def _end_wall(cands: list[Candidate], left: float, right: float, side_end: float | None,
               tol: float) -> Candidate | None:
     """The end wall's floor junction: of the across lines ahead spanning half the corridor, the
-    one nearest where the side junctions end (the corner; the nearest, if none was seen). A
-    skirting's top edge, taken for a floor line, lies beyond the end wall by h / (h - its height)."""
+    one nearest where the side junctions end (the corner; the nearest, if none was seen).
+
+    A skirting's top edge, taken for a floor line, lies beyond the wall by h / (h - its height),
+    5-15 % at flight heights. When the nearest line lies that far beyond the side junctions' end,
+    the floor junction itself was not resolved: the corner (the side junctions' end) is the end
+    wall, confirmed by the edge above it."""
     half = 0.5 * (left - right)
     wide = [c for c in cands if c.position > 0.0 and min(c.hi, left) - max(c.lo, right) >= half]
+    if not wide:
+        return None
     ref = side_end if side_end is not None else 0.0
-    return _cluster(sorted(wide, key=lambda c: abs(c.position - ref)), tol) if wide else None
+    best = _cluster(sorted(wide, key=lambda c: abs(c.position - ref)), tol)
+    if side_end is not None and SKIRTING_RATIO[0] * side_end < best.position < SKIRTING_RATIO[1] * side_end:
+        return Candidate(side_end, best.variance, best.lo, best.hi, best.support)
+    return best
+
+
+SKIRTING_RATIO = (1.04, 1.15)
+"""An across line this many times the side junctions' end away is a skirting's top edge."""
 
 
 @dataclass
@@ -245,7 +258,7 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
             if c is not None and tracker.track(f"floor{s:+.0f}", 1, c.position, p.side_gate_m)}
     lateral = _lateral(seen, h, height_var, tracker, _candidates(*args, along_planes, 0, False, 1.0, p))
     left, right = _span(seen, tracker, lateral[0])
-    side_end = max((c.hi for c in seen.values()), default=None)
+    side_end = max((c.hi for c in sides.values() if c is not None), default=None)
     end = _end_wall(_candidates(*args, across_planes, 1, True, h, p), left, right, side_end, 0.5 * p.side_gate_m)
     if end is not None and not tracker.track("end", 0, end.position, p.end_gate_ratio * end.position):
         end = None
