@@ -9,12 +9,12 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 
+from corridor_bringup.bag import CONTRACT_TOPICS
+from corridor_bringup.recorder_node import RecorderNode, message_class
 from fisheye_render.node import RenderNode
 from quad_dynamics.node import DynamicsNode
-from corridor_bringup.bag import CONTRACT_TOPICS
 from setpoint_planner.node import PlannerNode
 from setpoint_planner.planner import Phase
-from corridor_bringup.recorder_node import RecorderNode, message_class
 from vp_attitude.node import VpAttitudeNode
 
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)

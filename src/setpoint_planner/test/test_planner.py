@@ -4,7 +4,12 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from setpoint_planner.planner import (
-    CorridorFix, CorridorPlanner, Phase, PlannerParams, advance_step, corridor_rotation,
+    CorridorFix,
+    CorridorPlanner,
+    Phase,
+    PlannerParams,
+    advance_step,
+    corridor_rotation,
 )
 
 R_BASE_CAM = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])

@@ -11,7 +11,12 @@ from scipy.spatial.transform import Rotation
 
 from fisheye_camera.mount import R_BASE_CAM, p_world_cam
 from vp_attitude.corridor import (
-    UNSEEN, CorridorParams, CorridorTracker, FrameLines, corridor_frame, corridor_pose,
+    UNSEEN,
+    CorridorParams,
+    CorridorTracker,
+    FrameLines,
+    corridor_frame,
+    corridor_pose,
 )
 
 W, END, OPEN = 2.4, 40.0, 37.6      # corridor width, end wall, near edge of the left opening (world x)

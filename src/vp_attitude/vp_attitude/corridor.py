@@ -23,28 +23,16 @@ door-frame lines do not persist at one place). Pure NumPy, no ROS.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
 from fisheye_camera.mount import R_BASE_CAM
 
-UNSEEN = -1.0
-"""Variance of a quantity that was not seen in the frame (its value is NaN)."""
+from .corridor_track import UNSEEN, CorridorParams, CorridorTracker
 
-
-@dataclass(frozen=True)
-class CorridorParams:
-    """Thresholds of the corridor pose (defaults: config/corridor.yaml)."""
-
-    min_depression_deg: float   # a line (or line end) closer than this to the horizon is not placed
-    min_length_m: float         # a junction's inliers span at least this, metres along the line
-    near_m: float               # a side junction's inliers come within this of the camera, along the corridor
-    line_sigma_deg: float       # angular noise of a projection plane's normal (for the variances)
-    side_gate_m: float          # a side junction's pick agrees with the track within this, metres
-    end_gate_ratio: float       # an end-wall pick agrees with the track within this share of its distance
-    end_margin_m: float         # a side junction ending this far before the end wall leaves an opening
-
+__all__ = ["UNSEEN", "CorridorParams", "CorridorPose", "CorridorTracker", "FrameLines", "corridor_frame",
+           "corridor_pose"]
 
 @dataclass(frozen=True)
 class CorridorPose:
@@ -157,76 +145,6 @@ def _end_wall(cands: list[Candidate], left: float, right: float, side_end: float
 
 SKIRTING_RATIO = (1.04, 1.15)
 """An across line this many times the side junctions' end away is a skirting's top edge."""
-
-
-@dataclass
-class LineTrack:
-    """One junction's position relative to the camera along C's `axis`, carried across frames
-    by the odometry's displacement: a pick is kept when it agrees with the track, or with the
-    previous frame's pick (then it becomes the track)."""
-
-    axis: int
-    value: float | None = None
-    pending: float | None = None
-
-    def move(self, delta_C: np.ndarray) -> None:
-        """The camera moved by delta_C (corridor frame): the line moved by -delta_C relative to it."""
-        d = float(delta_C[self.axis])
-        self.value = None if self.value is None else self.value - d
-        self.pending = None if self.pending is None else self.pending - d
-
-    def update(self, pick: float | None, gate: float) -> bool:
-        """Whether `pick` is consistent across frames."""
-        if pick is None:
-            return False
-        for ref in (self.value, self.pending):
-            if ref is not None and abs(pick - ref) <= gate:
-                self.value, self.pending = pick, None
-                return True
-        self.pending = pick
-        return False
-
-
-@dataclass
-class CorridorTracker:
-    """Frame-to-frame consistency of the junction lines, and the tracked corridor width."""
-
-    params: CorridorParams
-    tracks: dict = field(default_factory=dict)
-    width: float | None = None
-    width_var: float = UNSEEN
-    key: tuple | None = None
-    last_position: np.ndarray | None = None
-
-    def start_frame(self, key: tuple, R_C_odom: np.ndarray, p_odom_cam: np.ndarray) -> None:
-        """Carry the tracks by the odometry displacement since the last frame; a new corridor
-        axis (the turn) starts new tracks: the end wall and the side lines are new lines."""
-        p = np.asarray(p_odom_cam, float)
-        if key != self.key:
-            self.tracks, self.key = {}, key
-        elif self.last_position is not None:
-            delta = R_C_odom @ (p - self.last_position)
-            for t in self.tracks.values():
-                t.move(delta)
-        self.last_position = p
-
-    def track(self, name: str, axis: int, pick: float, gate: float) -> bool:
-        """Whether this frame's pick for the line `name` agrees with the previous frames."""
-        return self.tracks.setdefault(name, LineTrack(axis)).update(pick, gate)
-
-    def update_width(self, width: float, var: float) -> None:
-        """Running inverse-variance mean of the measured widths, each frame weighing at least
-        MIN_WIDTH_WEIGHT (a corridor after the turn may differ a little)."""
-        if self.width is None:
-            self.width, self.width_var = width, var
-            return
-        w = max(MIN_WIDTH_WEIGHT, self.width_var / (self.width_var + var))
-        self.width += w * (width - self.width)
-        self.width_var = max(self.width_var * var / (self.width_var + var), w * w * var)
-
-
-MIN_WIDTH_WEIGHT = 0.1
-"""Least weight of one frame's width in the tracked width."""
 
 
 @dataclass(frozen=True)

@@ -15,11 +15,10 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseWithCovarianceStamped
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
-from scipy.spatial.transform import Rotation
 
 from fisheye_camera import contract
 from fisheye_camera.camera import FisheyeModel
-from fisheye_camera.mount import R_BASE_CAM, p_world_cam
+from fisheye_camera.mount import R_BASE_CAM, R_cam_world, p_world_cam
 from fisheye_camera.ros import QOS
 from fisheye_camera.share import share_dir
 
@@ -67,13 +66,12 @@ class CorridorPublisher:
             self._status(header, "no_odometry")
             return
         o = odom.pose.pose
-        R_odom_base = Rotation.from_quat([o.orientation.x, o.orientation.y, o.orientation.z, o.orientation.w])
-        R_odom_base = R_odom_base.as_matrix()
+        R_odom_cam = R_cam_world([o.orientation.x, o.orientation.y, o.orientation.z, o.orientation.w]).T
+        R_odom_base = R_odom_cam @ R_BASE_CAM.T
         p_cam = p_world_cam(R_odom_base, np.array([o.position.x, o.position.y, o.position.z]))
         lines = FrameLines(result.plane_normals, result.plane_labels, model.lift(result.edge_pixels),
                            result.edge_plane, result.R_cam_world)
-        pose = corridor_pose(lines, p_cam, R_odom_base @ R_BASE_CAM, max(0.0, odom.pose.covariance[14]),
-                             self.tracker)
+        pose = corridor_pose(lines, p_cam, R_odom_cam, max(0.0, odom.pose.covariance[14]), self.tracker)
         self.pub.publish(corridor_message(header, pose))
         self.counts["lateral_seen"] += pose.lateral_source != "none"
         self.counts["end_seen"] += math.isfinite(pose.end_m)
