@@ -10,7 +10,10 @@ from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 
 from corridor_bringup.bag import CONTRACT_TOPICS
+from corridor_bringup.corridor_report import corridor_summary
 from corridor_bringup.recorder_node import RecorderNode, message_class
+from corridor_bringup.run_data import read_run
+from corridor_world.scene import load_scene
 from fisheye_render.node import RenderNode
 from quad_dynamics.node import DynamicsNode
 from setpoint_planner.node import PlannerNode
@@ -84,3 +87,10 @@ def test_flies_through_the_turn_and_records_everything(flight):
     assert stamps["/fisheye/image_raw"] == stamps["/vp_attitude/status"] == stamps["/setpoint"] == expected
     sim_s = (frames - 1)
     assert counts["/ground_truth/odom"] == counts["/odom"] >= 100 * sim_s
+    assert counts["/vp_attitude/corridor"] == counts["/vp_attitude/pose"]
+    # The corridor pose against ground truth, and the vision's turn against the range rule's.
+    keys, _ = corridor_summary(bag, read_run(bag), load_scene("test_turn"))
+    assert keys["turn_trigger"] == "vision" and keys["lateral_source"] == "vision"
+    assert keys["lateral_estimate_error_median_m"] < 0.03 and keys["height_estimate_error_median_m"] < 0.03
+    assert keys["end_distance_error_median_pct"] < 12.0
+    assert keys["turn_error_m"] <= 1.0  # within one vision step of the range rule's instant
