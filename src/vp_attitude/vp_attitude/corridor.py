@@ -15,8 +15,9 @@ two ceiling ones) into an offset when a floor junction is not seen.
 Junction lines are picked by direction label and place on the sphere: below (floor) or
 above (ceiling) the horizon, left or right; long lines only (floor tiles, door frames and
 columns give short ones), near the camera along the corridor; the innermost floor line
-per side (a skirting's or dado's top edge lies outside it once assumed on the floor); the
-nearest wide across-corridor floor line ahead for the end wall. `CorridorTracker` keeps a
+per side (a skirting's or dado's top edge lies outside it once assumed on the floor); for
+the end wall, the wide across-corridor floor line ahead nearest the side junctions' end
+(or that end itself, when only the skirting's edge above it was seen). `CorridorTracker` keeps a
 pick only when it agrees with the previous frames in the odometry frame (furniture and
 door-frame lines do not persist at one place). Pure NumPy, no ROS.
 """
@@ -33,6 +34,7 @@ from .corridor_track import UNSEEN, CorridorParams, CorridorTracker
 
 __all__ = ["UNSEEN", "CorridorParams", "CorridorPose", "CorridorTracker", "FrameLines", "corridor_frame",
            "corridor_pose"]
+
 
 @dataclass(frozen=True)
 class CorridorPose:
