@@ -20,6 +20,7 @@ from pathlib import Path
 
 import rclpy
 
+from corridor_bringup import domain_pool
 from corridor_bringup.monitor import MonitorNode, Progress
 from corridor_bringup.processes import Child, start_nodes, stop
 from corridor_bringup.run_options import RunOptions, UsageError, parse
@@ -39,13 +40,14 @@ def _interrupt(signum, frame) -> None:
 def fly(children: list[Child], monitor: MonitorNode, progress: Progress, duration_s: float) -> list[Child]:
     """Spin the monitor and print progress until the run ends; the children that died."""
     tty = sys.stdout.isatty()
-    last_print, complete_wall = 0.0, None
+    last_print, complete_wall, faults = 0.0, None, (0, 0)
     while True:
         monitor.spin_once(0.05)
         died = [c for c in children if c.proc.poll() is not None]
         wall = time.monotonic() - progress.first_wall if progress.first_wall else 0.0
-        if time.monotonic() - last_print > (1.0 if tty else 10.0):
-            last_print = time.monotonic()
+        now_faults = (progress.render_failures, progress.lockstep_timeouts)
+        if time.monotonic() - last_print > (1.0 if tty else 10.0) or now_faults != faults:
+            last_print, faults = time.monotonic(), now_faults  # a new fault shows at once
             print(("\r" if tty else "") + progress.line(wall), end="" if tty else "\n", flush=True)
         if died:
             monitor.drain(0.5)  # a crashing simulator reports on /diagnostics before it exits
@@ -72,26 +74,34 @@ def exit_code(summary: dict, dead: list[Child], vision_period_s: float) -> int:
 
 
 def run(opts: RunOptions) -> int:
+    """One run alone in its ROS graph: a domain of the machine's pool held from before the first
+    node starts until the last one has stopped."""
     name = opts.name or f"{time.strftime('%Y%m%d-%H%M%S')}_{Path(opts.scene_name).stem}_seed{opts.seed}"
     bag = opts.out / name
     if bag.exists():
         raise UsageError(f"{bag} exists already")
+    try:
+        domain = domain_pool.acquire(domain_pool.requested_domain())
+    except (domain_pool.DomainBusy, ValueError) as e:
+        raise UsageError(str(e)) from e
+    signal.signal(signal.SIGTERM, _interrupt)
     bag.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix="sim-run-"))
     (work / "logs").mkdir()
     (work / "tmp").mkdir()
-    env = {**os.environ, "TMPDIR": str(work / "tmp")}  # the nodes' temporary files die with the run
+    # The nodes' temporary files die with the run; the domain stays held while a node lives.
+    env = domain.env({**os.environ, "TMPDIR": str(work / "tmp")})
     progress = Progress()
-    rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
+    rclpy.init(domain_id=domain.domain, signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
     monitor = MonitorNode(progress)
     print(f"[sim] scene {opts.scene_name}, seed {opts.seed}, {opts.width}x{opts.height}, vision every "
-          f"{opts.vision_period_s} s, up to {opts.duration_s} s of sim time; bag {bag}", flush=True)
-    signal.signal(signal.SIGTERM, _interrupt)
+          f"{opts.vision_period_s} s, up to {opts.duration_s} s of sim time; bag {bag}; ROS domain {domain.domain}",
+          flush=True)
     children: list[Child] = []
     died: list[Child] = []
     interrupted = False
     try:
-        children = start_nodes(opts, bag, work / "logs", monitor, env)
+        start_nodes(opts, bag, work / "logs", monitor, env, domain.fd, children)
         died = fly(children, monitor, progress, opts.duration_s)
     except KeyboardInterrupt:
         interrupted = True
@@ -101,8 +111,9 @@ def run(opts: RunOptions) -> int:
     killed = stop(children, monitor)
     monitor.destroy_node()
     rclpy.try_shutdown()
+    domain.release()
     return finish(opts, bag, work, progress, died, killed,
-                  dict(wall_time_s=wall_time, seed=opts.seed, interrupted=interrupted))
+                  dict(wall_time_s=wall_time, seed=opts.seed, interrupted=interrupted, ros_domain_id=domain.domain))
 
 
 def finish(opts: RunOptions, bag: Path, work: Path, progress: Progress, died: list[Child], killed: list[str],

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from corridor_bringup.monitor import MonitorNode
-from corridor_bringup.run_options import NODES, RunOptions
+from corridor_bringup.run_options import RunOptions
 from fisheye_camera.contract import CAMERA_INFO, GROUND_TRUTH, IMAGE, ODOM, SETPOINT, VP_STATUS
 from fisheye_camera.share import share_dir
 
@@ -38,7 +38,8 @@ def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:
     sim = {"use_sim_time": "true"}
     scene, period = opts.scene_name, opts.vision_period_s
     values = {
-        "recorder_node": {**sim, "bag_path": bag},
+        "recorder_node": {**sim, "bag_path": bag, "scene": scene},
+        "foxglove_node": {**sim, "scene": scene},
         "planner_node": {**sim, "scene": scene},
         "vp_attitude_node": {**sim},
         "render_node": {**sim, "scene": scene, "vision_period_s": period, "width": opts.width, "height": opts.height},
@@ -53,11 +54,13 @@ def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:
     return values
 
 
-def start_nodes(opts: RunOptions, bag: Path, log_dir: Path, monitor: MonitorNode, env: dict[str, str]) -> list[Child]:
-    """Every node through run_node.sh; the simulator once the vision chain is up."""
+def start_nodes(opts: RunOptions, bag: Path, log_dir: Path, monitor: MonitorNode, env: dict[str, str],
+                domain_fd: int, children: list[Child]) -> None:
+    """Every node through run_node.sh, appended to ``children`` as it starts (so an interrupt
+    stops those already started); the simulator once the vision chain is up. Each child
+    inherits the domain lock's descriptor ``domain_fd``."""
     values = run_parameters(opts, bag)
-    children: list[Child] = []
-    for exe, pkg in NODES:
+    for exe, pkg in opts.nodes():
         # Node-scoped, or the params file's node-scoped value would win over a plain -p.
         overrides = [a for k, v in values[exe].items() for a in ("-p", f"{exe}:{k}:={v}")]
         if exe == "dynamics_node":
@@ -67,10 +70,9 @@ def start_nodes(opts: RunOptions, bag: Path, log_dir: Path, monitor: MonitorNode
         with log.open("w") as out:
             proc = subprocess.Popen([opts.run_node, pkg, exe, "--ros-args", "--params-file", str(params), *overrides],
                                     stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                    start_new_session=True, env=env)
+                                    start_new_session=True, env=env, pass_fds=(domain_fd,))
         children.append(Child(exe, proc, log))
         print(f"[sim] started {exe} (pid {proc.pid}), log {log}", flush=True)
-    return children
 
 
 def wait_for_chain(monitor: MonitorNode, children: list[Child], timeout_s: float) -> None:
