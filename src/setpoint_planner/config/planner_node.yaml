@@ -8,3 +8,4 @@ planner_node:
     heading_source: vision      # vision: advance along the vanishing-point corridor axis (eq. 4.1) | odometry: along the odometry frame's axes
     lateral_source: vision      # vision: setpoint pulled to the centre line of /vp_attitude/corridor | odometry: no lateral correction (the seed)
     turn_trigger: vision        # vision: end-wall distance of /vp_attitude/corridor | range: /range/front
+    centre_jump_m: 0.5          # a corridor pose moving the known centre line by more than this is ignored, counted as an outlier, metres

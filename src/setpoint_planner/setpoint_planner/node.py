@@ -59,7 +59,7 @@ class PlannerNode(Node):
             step_m=p["step_m"], altitude_m=p["altitude_m"], turn_distance_m=p["turn_distance_m"],
             stop_distance_m=p["stop_distance_m"], turn=scene.turn, turn_offset_m=scene.width / 2,
             align_deg=p["align_deg"], heading_source=p["heading_source"], lateral_source=p["lateral_source"],
-            turn_trigger=p["turn_trigger"]))
+            turn_trigger=p["turn_trigger"], centre_jump_m=p["centre_jump_m"]))
         self.needs_corridor = "vision" in (p["lateral_source"], p["turn_trigger"])
         self.odom_raw: bytes | None = None
         self.range_raw: bytes | None = None
@@ -150,6 +150,7 @@ class PlannerNode(Node):
         values = {"phase": self.planner.phase.value, "updates": c.updates, "accepted": c.accepted,
                   "fallbacks": c.fallbacks, "held_without_vision": c.held_without_vision,
                   "corridor_fixes": c.corridor_fixes, "corridor_dead_reckoned": c.corridor_dead_reckoned,
+                  "corridor_outliers": c.corridor_outliers,
                   "turn_position": "" if turn is None else " ".join(f"{v:.3f}" for v in turn),
                   "heading_source": pp.heading_source, "lateral_source": pp.lateral_source,
                   "turn_trigger": pp.turn_trigger, "turn_distance_m": pp.turn_distance_m,

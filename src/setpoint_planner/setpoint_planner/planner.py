@@ -40,6 +40,7 @@ class PlannerParams:
     heading_source: str      # 'vision' (eq. 4.1) | 'odometry' (the odometry frame's own axes)
     lateral_source: str      # 'vision' (centre line from the corridor pose) | 'odometry' (no lateral correction)
     turn_trigger: str        # 'vision' (end-wall distance of the corridor pose) | 'range' (front range sensor)
+    centre_jump_m: float     # a corridor pose moving the known centre line by more than this is an outlier
 
 
 @dataclass(frozen=True)
@@ -70,6 +71,7 @@ class PlannerCounters:
     held_without_vision: int = 0
     corridor_fixes: int = 0        # frames whose corridor pose placed the centre line or the end wall
     corridor_dead_reckoned: int = 0  # frames that reused the last corridor pose (none usable)
+    corridor_outliers: int = 0     # corridor poses whose centre line jumped by more than centre_jump_m
 
 
 def corridor_rotation(R_world_base: np.ndarray, R_base_cam: np.ndarray, R_cam_world_est: np.ndarray) -> np.ndarray:
@@ -82,6 +84,11 @@ def advance_step(R_world_corridor: np.ndarray, axis: np.ndarray, step_m: float) 
     delta = R_world_corridor @ (step_m * axis)
     delta[2] = 0.0
     return delta
+
+
+OUTLIERS_TO_REANCHOR = 3
+"""Consecutive centre-line outliers after which the corridor poses are believed again (the
+centre line they jumped from was the wrong one)."""
 
 
 @dataclass
@@ -98,6 +105,8 @@ class CorridorPlanner:
     turn_position: np.ndarray | None = None
     centre_line: float | None = None   # the current corridor's centre line: lateral coordinate in the odometry frame
     end_wall: float | None = None      # its end wall: along coordinate in the odometry frame
+    centre_measured: bool = False      # the centre line came from a corridor pose (not the turn's setpoint)
+    outliers_in_row: int = 0
 
     def __post_init__(self) -> None:
         if self.phase is None:
@@ -197,7 +206,13 @@ class CorridorPlanner:
         forward, left = self._axes()
         camera = position + fix.camera_offset
         if fix.lateral_m is not None:
-            self.centre_line = float(left @ camera) - fix.lateral_m
+            centre = float(left @ camera) - fix.lateral_m
+            jump = self.centre_measured and abs(centre - self.centre_line) > self.params.centre_jump_m
+            self.outliers_in_row = self.outliers_in_row + 1 if jump else 0
+            if jump and self.outliers_in_row < OUTLIERS_TO_REANCHOR:
+                self.counters.corridor_outliers += 1
+            else:
+                self.centre_line, self.centre_measured, self.outliers_in_row = centre, True, 0
         if fix.end_m is not None:
             self.end_wall = float(forward @ camera) + fix.end_m
 
@@ -223,6 +238,7 @@ class CorridorPlanner:
         self.aligned = False
         self.end_wall = None
         self.centre_line = float(self._lateral_axis() @ self.setpoint)
+        self.centre_measured = False
 
     def _current(self) -> Setpoint:
         return Setpoint(self.setpoint.copy(), self.yaw)

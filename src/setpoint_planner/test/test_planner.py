@@ -18,7 +18,8 @@ R_BASE_CAM = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
 def params(turn="left", heading="vision", lateral="odometry", trigger="range"):
     return PlannerParams(step_m=1.0, altitude_m=1.5, turn_distance_m=2.5, stop_distance_m=2.5,
                          turn=turn, turn_offset_m=1.2, align_deg=15.0,
-                         heading_source=heading, lateral_source=lateral, turn_trigger=trigger)
+                         heading_source=heading, lateral_source=lateral, turn_trigger=trigger,
+                         centre_jump_m=0.5)
 
 
 def perfect_vision(R_world_base):
@@ -174,3 +175,16 @@ def test_odometry_heading_ignores_the_vision():
     sp = planner.advance_setpoint(np.zeros(3), R_wb, R_BASE_CAM, perfect_vision(R_wb) @ err, 30.0)
     np.testing.assert_allclose(sp.position, [2.0, 0.0, 1.5], atol=1e-12)
     assert sp.yaw == 0.0 and planner.counters.held_without_vision == 0
+
+
+def test_a_centre_line_jump_is_an_outlier_until_it_persists():
+    planner = CorridorPlanner(params(lateral="vision"))
+    R = np.eye(3)
+    ys = []
+    for k, lateral in enumerate([0.1, 0.1, -3.0, 0.1, -0.9, -0.9, -0.9]):
+        sp = planner.advance_setpoint(np.array([float(k), 0.1, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0,
+                                      fix(lateral))
+        ys.append(sp.position[1])
+    # -3.0 once: ignored; -0.9 (centre line 1.0) three times in a row: believed on the third.
+    np.testing.assert_allclose(ys, [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], atol=1e-9)
+    assert planner.counters.corridor_outliers == 3

@@ -195,13 +195,29 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
 
 def _lateral(seen: dict, h: float, h_var: float, tracker: CorridorTracker,
              ceiling: list[Candidate]) -> tuple[float, float, str]:
-    """Offset from the centre line (+ left) and its variance: both floor junctions (and the
-    width measured), else one and the tracked width, else the two ceiling junctions (ratios
-    in units of ceiling - h) and the tracked width, else unseen."""
+    """Offset from the centre line (+ left) and its variance (see `_offset`); unseen if it
+    would put the camera outside the corridor."""
+    offset = _offset(seen, h, h_var, tracker, ceiling)
+    if tracker.width is not None and abs(offset[0]) > 0.5 * tracker.width:
+        return math.nan, UNSEEN, "none"
+    return offset
+
+
+WIDTH_TOLERANCE = 0.1
+"""Two floor junctions whose width differs from the tracked one by more than this share are
+not the corridor's walls (a line of the crossing corridor, a doorway's edge)."""
+
+
+def _offset(seen: dict, h: float, h_var: float, tracker: CorridorTracker,
+            ceiling: list[Candidate]) -> tuple[float, float, str]:
+    """Both floor junctions (and the width measured), else one and the tracked width, else the
+    two ceiling junctions (ratios in units of ceiling - h) and the tracked width, else unseen."""
     W, W_var = tracker.width, tracker.width_var
     if 1.0 in seen and -1.0 in seen:
         yl, yr = seen[1.0], seen[-1.0]
         width = yl.position - yr.position
+        if W is not None and abs(width - W) > WIDTH_TOLERANCE * W:
+            return math.nan, UNSEEN, "none"
         tracker.update_width(width, yl.variance + yr.variance + (width / h) ** 2 * h_var)
         mid = 0.5 * (yl.position + yr.position)
         return -mid, 0.25 * (yl.variance + yr.variance) + (mid / h) ** 2 * h_var, "floor_pair"
