@@ -92,12 +92,14 @@ def corridor_errors(cr: CorridorRun, run: RunData, scene: Scene) -> tuple[np.nda
 
 def _rule_instant(run: RunData, scene: Scene, t: np.ndarray, corridor: int, distance: float) -> float | None:
     """The first of the instants t at which the true distance ahead to the end wall of
-    `corridor`, along its axis, is under `distance` (the range rule)."""
+    `corridor`, along its axis, is under `distance` (the range rule); in a corridor after a
+    turn, once past the junction (before it, the ray along the new axis meets the old wall)."""
     cams, ok = _truth_at(run, t)
     c = scene.corridors[corridor]
     heading = math.atan2(c.direction[1], c.direction[0])
     for tk, cam in zip(t[ok], cams):
-        if scene.inside(cam[:2]) and scene.range_along(cam[:2], heading) < distance:
+        past = corridor == 0 or (cam[:2] - c.start) @ c.direction >= scene.width / 2.0
+        if past and scene.inside(cam[:2]) and scene.range_along(cam[:2], heading) < distance:
             return float(tk)
     return None
 

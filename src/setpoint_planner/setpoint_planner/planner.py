@@ -103,8 +103,8 @@ class CorridorPlanner:
     aligned: bool = True
     counters: PlannerCounters = field(default_factory=PlannerCounters)
     turn_position: np.ndarray | None = None
-    centre_line: float | None = None   # the current corridor's centre line: lateral coordinate in the odometry frame
-    end_wall: float | None = None      # its end wall: along coordinate in the odometry frame
+    centre_line: np.ndarray | None = None  # a point (x, y, z) of the current corridor's centre line, odometry frame
+    end_wall: np.ndarray | None = None     # a point of its end wall, odometry frame
     centre_measured: bool = False      # the centre line came from a corridor pose (not the turn's setpoint)
     outliers_in_row: int = 0
 
@@ -157,6 +157,7 @@ class CorridorPlanner:
             return self._current()
         if not self.aligned:
             if abs(np.angle(np.exp(1j * (heading - self.yaw)))) > np.radians(self.params.align_deg):
+                self._centre()  # the hold at the turn follows the new corridor's centre line once seen
                 return self._current()
             self.aligned = True
         if self.phase is Phase.LAST_CORRIDOR and ahead < self.params.stop_distance_m:
@@ -168,10 +169,14 @@ class CorridorPlanner:
         self.yaw = float(np.arctan2(axis_world[1], axis_world[0]))
         self.setpoint = self.setpoint + advance_step(self.R_world_corridor, self.corridor_axis(), self.params.step_m)
         self.setpoint[2] = self.params.altitude_m
+        self._centre()
+        return self._current()
+
+    def _centre(self) -> None:
+        """With lateral_source 'vision': the setpoint onto the centre line (its lateral part)."""
         if self.params.lateral_source == "vision" and self.centre_line is not None:
             lateral = self._lateral_axis()
-            self.setpoint[:2] += (self.centre_line - lateral[:2] @ self.setpoint[:2]) * lateral[:2]
-        return self._current()
+            self.setpoint -= float(lateral @ (self.setpoint - self.centre_line)) * lateral
 
     def _update_heading(self, R_world_base, R_base_cam, R_cam_world_est) -> None:
         """R_world_corridor: eq. 4.1 from an accepted frame (kept through rejected ones), or the
@@ -206,15 +211,15 @@ class CorridorPlanner:
         forward, left = self._axes()
         camera = position + fix.camera_offset
         if fix.lateral_m is not None:
-            centre = float(left @ camera) - fix.lateral_m
-            jump = self.centre_measured and abs(centre - self.centre_line) > self.params.centre_jump_m
+            centre = camera - fix.lateral_m * left
+            jump = self.centre_measured and abs(float(left @ (centre - self.centre_line))) > self.params.centre_jump_m
             self.outliers_in_row = self.outliers_in_row + 1 if jump else 0
             if jump and self.outliers_in_row < OUTLIERS_TO_REANCHOR:
                 self.counters.corridor_outliers += 1
             else:
                 self.centre_line, self.centre_measured, self.outliers_in_row = centre, True, 0
         if fix.end_m is not None:
-            self.end_wall = float(forward @ camera) + fix.end_m
+            self.end_wall = camera + fix.end_m * forward
 
     def _distance_ahead(self, position: np.ndarray, range_front: float) -> float:
         """To the end wall: the front range, or the vision's end wall (inf before it was seen)."""
@@ -222,7 +227,7 @@ class CorridorPlanner:
             return range_front
         if self.end_wall is None:
             return math.inf
-        return self.end_wall - float(self._axes()[0] @ position)
+        return float(self._axes()[0] @ (self.end_wall - position))
 
     def _take_turn(self, position: np.ndarray, ahead: float) -> None:
         """Put the setpoint on the next corridor's centre line, turn the yaw by 90 deg and switch axis
@@ -237,7 +242,7 @@ class CorridorPlanner:
         self.phase = Phase.LAST_CORRIDOR
         self.aligned = False
         self.end_wall = None
-        self.centre_line = float(self._lateral_axis() @ self.setpoint)
+        self.centre_line = self.setpoint.copy()
         self.centre_measured = False
 
     def _current(self) -> Setpoint:

@@ -143,7 +143,7 @@ def test_frames_without_a_corridor_pose_dead_reckon_from_the_last_one():
                                   fix(0.5, 1.0, along=(0.0, 1.0, 0.0)))
     assert planner.counters.corridor_dead_reckoned == 2 and planner.counters.corridor_fixes == 1
     assert sp.position[1] == pytest.approx(0.0, abs=1e-9)
-    assert planner.end_wall == pytest.approx(37.0) and planner.phase is Phase.FIRST_CORRIDOR
+    assert planner.end_wall[0] == pytest.approx(37.0) and planner.phase is Phase.FIRST_CORRIDOR
 
 
 @pytest.mark.parametrize("turn, sign", [("left", 1.0), ("right", -1.0)])
@@ -159,7 +159,7 @@ def test_vision_trigger_takes_the_turn_and_stops_from_the_end_wall_distance(turn
     new_axis = (0.0, sign, 0.0)
     planner.advance_setpoint(np.array([38.8, 0.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned), 0.1,
                              fix(0.05, 10.0, along=new_axis))
-    assert planner.phase is Phase.LAST_CORRIDOR and planner.centre_line == pytest.approx(-sign * 38.8 - 0.05)
+    assert planner.phase is Phase.LAST_CORRIDOR and planner.centre_line[0] == pytest.approx(38.8 + sign * 0.05)
     sp = planner.advance_setpoint(np.array([38.8, sign * 8.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned),
                                   0.1, None)
     assert planner.phase is Phase.COMPLETE  # 2.0 m from the new end wall, under stop_distance_m
@@ -188,3 +188,16 @@ def test_a_centre_line_jump_is_an_outlier_until_it_persists():
     # -3.0 once: ignored; -0.9 (centre line 1.0) three times in a row: believed on the third.
     np.testing.assert_allclose(ys, [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], atol=1e-9)
     assert planner.counters.corridor_outliers == 3
+
+
+def test_centre_line_holds_far_from_the_odometry_origin_under_vision_yaw_noise():
+    """60 m out, the vision's yaw wanders by 0.2 deg between frames: the centre line is kept as a
+    point near the vehicle, so the lateral setpoint moves by millimetres, not 60 m x 0.0035 rad."""
+    planner = CorridorPlanner(params(lateral="vision"))
+    ys = []
+    for k, yaw_deg in enumerate([0.8, 0.6, 1.0, 0.7, 0.9]):
+        err = Rotation.from_euler("z", np.radians(yaw_deg)).as_matrix()
+        p = np.array([60.0 + k, 0.2, 1.5])  # the vehicle 0.2 m left of the centre line y = 0
+        sp = planner.advance_setpoint(p, np.eye(3), R_BASE_CAM, perfect_vision(np.eye(3)) @ err, 30.0, fix(0.2))
+        ys.append(sp.position[1] - np.tan(np.radians(yaw_deg)) * (sp.position[0] - p[0]))
+    np.testing.assert_allclose(ys, 0.0, atol=0.01)

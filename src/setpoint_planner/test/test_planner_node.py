@@ -91,7 +91,7 @@ def test_accepted_frame_waits_for_its_corridor_pose_and_is_centred(harness):
     assert spin_until(lambda: len(setpoints) == 1)
     sp = setpoints[0].pose.position
     assert (sp.x, sp.y, sp.z) == pytest.approx((6.0, 0.0, 1.5), abs=1e-6)  # one step ahead, on the centre line
-    assert node.planner.end_wall == pytest.approx(25.0, abs=1e-6)
+    assert node.planner.end_wall[0] == pytest.approx(25.0, abs=1e-6)
     # Next frame: rejected, then accepted with nothing usable: dead-reckoned from the first.
     pubs[contract.VP_STATUS].publish(stamped(DiagnosticArray(status=[DiagnosticStatus(
         level=DiagnosticStatus.WARN, message="rejected: few_planes")]), 2_000_000_000))
