@@ -24,7 +24,7 @@ door-frame lines do not persist at one place). Pure NumPy, no ROS.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -56,9 +56,9 @@ class CorridorPose:
     lateral_source: str         # "floor_pair", "floor_left", "floor_right", "ceiling_pair" or "none"
 
     @classmethod
-    def unseen(cls, R_cam_world: np.ndarray) -> CorridorPose:
+    def unseen(cls, R_cam_world: np.ndarray, R_base_cam: np.ndarray = R_BASE_CAM) -> CorridorPose:
         """Nothing placed (no metric cue): every quantity unseen."""
-        _, axis, sign = corridor_frame(R_cam_world)
+        _, axis, sign = corridor_frame(R_cam_world, R_base_cam)
         nan = math.nan
         return cls(axis, sign, nan, UNSEEN, nan, UNSEEN, nan, UNSEEN, nan, UNSEEN, 0, nan, UNSEEN, "none")
 
@@ -158,6 +158,7 @@ class FrameLines:
     rays: np.ndarray            # (N, 3) unit rays of the edge pixels
     point_plane: np.ndarray     # (N,) plane of each edge pixel, -1 none
     R_cam_world: np.ndarray     # the accepted attitude
+    R_base_cam: np.ndarray = field(default_factory=lambda: R_BASE_CAM)  # the camera mount
 
 
 def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndarray, height_var: float,
@@ -165,7 +166,7 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     """The frame's corridor pose. h = p_odom_cam[2] (the rangefinder height of the camera);
     the odometry pose places the lines in a fixed frame for the tracker's consistency test."""
     p = tracker.params
-    R_C_cam, axis, sign = corridor_frame(lines.R_cam_world)
+    R_C_cam, axis, sign = corridor_frame(lines.R_cam_world, lines.R_base_cam)
     tracker.start_frame((axis, sign), R_C_cam @ R_odom_cam.T, p_odom_cam)
     n_C, rays_C = lines.normals @ R_C_cam.T, lines.rays @ R_C_cam.T
     h = float(p_odom_cam[2])

@@ -48,7 +48,8 @@ def corridor_message(header, pose: CorridorPose) -> PoseWithCovarianceStamped:
 class CorridorPublisher:
     """Computes and publishes the corridor pose of every accepted frame of `node`."""
 
-    def __init__(self, node: Node) -> None:
+    def __init__(self, node: Node, R_base_cam: np.ndarray = R_BASE_CAM) -> None:
+        self.R_base_cam = R_base_cam
         path = share_dir("vp_attitude") / "config" / "corridor.yaml"
         defaults = yaml.safe_load(path.read_text())["vp_attitude_node"]["ros__parameters"]["corridor"]
         node.declare_parameters("corridor", list(defaults.items()))
@@ -62,15 +63,16 @@ class CorridorPublisher:
         """One accepted frame: its corridor pose, with /odom at its stamp as the metric cue
         (pose.position.z: the rangefinder height) and the displacement for the tracker."""
         if odom is None:
-            self.pub.publish(corridor_message(header, CorridorPose.unseen(result.R_cam_world)))
+            self.pub.publish(corridor_message(header, CorridorPose.unseen(result.R_cam_world, self.R_base_cam)))
             self._status(header, "no_odometry")
             return
         o = odom.pose.pose
-        R_odom_cam = R_cam_world([o.orientation.x, o.orientation.y, o.orientation.z, o.orientation.w]).T
-        R_odom_base = R_odom_cam @ R_BASE_CAM.T
+        R_odom_cam = R_cam_world([o.orientation.x, o.orientation.y, o.orientation.z, o.orientation.w],
+                                 self.R_base_cam).T
+        R_odom_base = R_odom_cam @ self.R_base_cam.T
         p_cam = p_world_cam(R_odom_base, np.array([o.position.x, o.position.y, o.position.z]))
         lines = FrameLines(result.plane_normals, result.plane_labels, model.lift(result.edge_pixels),
-                           result.edge_plane, result.R_cam_world)
+                           result.edge_plane, result.R_cam_world, self.R_base_cam)
         pose = corridor_pose(lines, p_cam, R_odom_cam, max(0.0, odom.pose.covariance[14]), self.tracker)
         self.pub.publish(corridor_message(header, pose))
         self.counts["lateral_seen"] += pose.lateral_source != "none"

@@ -52,10 +52,13 @@ def dominant_direction(
 
 
 def orthogonal_direction(
-    normals: np.ndarray, first: np.ndarray, threshold: float, min_separation_deg: float
+    normals: np.ndarray, first: np.ndarray, threshold: float, min_separation_deg: float,
+    generators: np.ndarray | None = None,
 ) -> tuple[np.ndarray | None, np.ndarray]:
-    """Best direction orthogonal to `first`: every normal n gives v = first x n (exhaustive)."""
-    best = _most_voted(normals, np.cross(first, normals), threshold, min_separation_deg)
+    """Best direction orthogonal to `first`: every normal n (of `generators`, default all)
+    gives v = first x n, voted on by all normals."""
+    gen = normals if generators is None else generators
+    best = _most_voted(normals, np.cross(first, gen), threshold, min_separation_deg)
     if best is None:
         return None, np.zeros(len(normals), dtype=bool)
     v2, inl = _refit(normals, best, threshold)
@@ -126,20 +129,31 @@ def refine_rotation(
     """
     labels = label_planes(normals, R, threshold)
     for _ in range(iterations):
-        use = labels >= 0
-        if use.sum() < 3:
+        system = normal_equations(normals, labels, R)
+        if system is None:
             break
-        n = normals[use]
-        c = R[:, labels[use]].T
-        r = np.einsum("ij,ij->i", n, c)
-        J = np.cross(c, n)
-        JtJ = J.T @ J
-        if np.linalg.cond(JtJ) > 1e8:
-            break
+        r, J, JtJ = system
         d = -np.linalg.solve(JtJ, J.T @ r)
         R = _exp(d) @ R
         labels = label_planes(normals, R, threshold)
     return R, labels
+
+
+def normal_equations(
+    normals: np.ndarray, labels: np.ndarray, R: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Residuals r_i = n_i . r_label(i) of the labelled normals, their Jacobian J_i = r_label(i) x n_i
+    for R <- exp([d]x) R, and J^T J; None with fewer than 3 labelled normals or a singular J^T J."""
+    use = labels >= 0
+    if use.sum() < 3:
+        return None
+    n = normals[use]
+    c = R[:, labels[use]].T
+    J = np.cross(c, n)
+    JtJ = J.T @ J
+    if np.linalg.cond(JtJ) > 1e8:
+        return None
+    return np.einsum("ij,ij->i", n, c), J, JtJ
 
 
 def _exp(w: np.ndarray) -> np.ndarray:
