@@ -34,6 +34,7 @@ CONTRACT_TOPICS: dict[str, str] = {
     "/vp_attitude/pose_cov": "geometry_msgs/msg/PoseWithCovarianceStamped",
     "/vp_attitude/status": "diagnostic_msgs/msg/DiagnosticArray",
     "/vp_attitude/debug_image": "sensor_msgs/msg/Image",
+    "/vp_attitude/corridor": "geometry_msgs/msg/PoseWithCovarianceStamped",
     "/diagnostics": "diagnostic_msgs/msg/DiagnosticArray",
 }
 

@@ -20,6 +20,7 @@ from fisheye_camera.contract import cdr_stamp_ns
 from fisheye_camera.mount import R_cam_world, mount_rotation
 from fisheye_camera.ros import QOS, declare_from_yaml, image_array, spin, stamp_ns
 
+from .corridor_ros import CorridorPublisher
 from .estimator import REJECT_REASONS, VpResult, draw_debug, estimate_attitude, frame_rng
 from .pairing import Pairing, camera_model, estimator_image
 from .params import MOUNT_PARAMETER, NODE_NAME, PACKAGE, VpParams
@@ -51,6 +52,7 @@ class VpAttitudeNode(Node):
         self.pub_status = self.create_publisher(DiagnosticArray, contract.VP_STATUS, QOS)
         self.pub_debug = self.create_publisher(Image, contract.VP_DEBUG_IMAGE, QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, contract.DIAGNOSTICS, QOS)
+        self.corridor = CorridorPublisher(self, self.R_base_cam)
         self.create_subscription(CameraInfo, contract.CAMERA_INFO, self._on_camera_info, QOS)
         self.create_subscription(Odometry, contract.ODOM, self._on_odom, QOS, raw=True)
         self.create_subscription(Image, contract.IMAGE, self._on_image, QOS)
@@ -136,6 +138,9 @@ class VpAttitudeNode(Node):
         if result.reason == "black_image":
             self.get_logger().warning("all-black image: nothing to estimate from")
         if result.accepted:
+            raw = self.pairing.odom.at(t_ns)
+            odom_msg = None if raw is None else deserialize_message(raw, Odometry)
+            self.corridor.publish(msg.header, result, model, odom_msg)
             self._publish_pose(msg, result)
         self._publish_status(msg, result.reason, result)
         if self.pub_debug.get_subscription_count() > 0:
