@@ -20,9 +20,9 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from corridor_world.scene import load_scene
 from fisheye_camera.camera import FisheyeModel
 from fisheye_render.renderer import _TRACE_RE, Renderer, RenderQuality
-from corridor_world.scene import load_scene
 from fisheye_render.sdl import camera_sdl, lights_sdl, scene_sdl
 
 

@@ -80,7 +80,8 @@ def main() -> int:
         summaries.append(json.loads(path.read_text()))
     rows = ["| " + " | ".join(COLUMNS) + " | wall/render |", "|" + "---|" * (len(COLUMNS) + 1)]
     for s in summaries:
-        ratio = s["wall_time_s"] / s["render_time_s"] if s.get("render_time_s") and s.get("wall_time_s") else float("nan")
+        timed = s.get("render_time_s") and s.get("wall_time_s")
+        ratio = s["wall_time_s"] / s["render_time_s"] if timed else float("nan")
         rows.append("| " + " | ".join(cell(s.get(c)) for c in COLUMNS) + f" | {ratio:.2f} |")
     table = "\n".join(rows)
     print(table)

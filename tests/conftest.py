@@ -3,6 +3,7 @@ import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 
+
 @pytest.fixture
 def ros():
     """(context, executor, nodes): nodes appended to the list are destroyed before shutdown."""

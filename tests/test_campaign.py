@@ -7,11 +7,11 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from corridor_bringup.campaign_flight import DIED, OK
-from corridor_bringup.campaign_spec import parse_spec
 from distributed import Client, LocalCluster
 
 from corridor_bringup import campaign, domain_pool
+from corridor_bringup.campaign_flight import DIED, OK
+from corridor_bringup.campaign_spec import parse_spec
 
 CAMPAIGN = str(Path(__file__).resolve().parents[1] / "scripts" / "campaign.sh")
 SPEC = "name: ci\nscenes: [test_turn]\nseeds: [0, 1]\nresolution: 320x240\nduration: 4\ntimeout_s: 240\n"

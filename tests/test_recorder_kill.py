@@ -11,7 +11,6 @@ from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 from sensor_msgs.msg import Image
 
-
 RUN_NODE = Path(__file__).resolve().parents[1] / "scripts" / "run_node.sh"
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 

@@ -2,9 +2,9 @@
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from corridor_world.scene import load_scene
 from fisheye_camera.camera import FisheyeModel
 from fisheye_render.renderer import Renderer
-from corridor_world.scene import load_scene
 
 
 def test_each_render_shows_its_own_pose():

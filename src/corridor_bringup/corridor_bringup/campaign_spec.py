@@ -14,6 +14,7 @@ from pathlib import Path
 
 import yaml
 from ament_index_python.packages import get_packages_with_prefixes
+
 from corridor_world.scene import load_scene, scene_path
 from fisheye_camera.share import read_yaml
 

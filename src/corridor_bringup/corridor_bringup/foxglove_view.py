@@ -15,11 +15,31 @@ from collections.abc import Sequence
 import cv2
 import foxglove
 import numpy as np
-from foxglove.channels import (CompressedImageChannel, FrameTransformsChannel, LogChannel, PoseInFrameChannel,
-                               PosesInFrameChannel, SceneUpdateChannel)
-from foxglove.messages import (Color, CompressedImage, CubePrimitive, FrameTransform, FrameTransforms, Log,
-                               LogLevel, Pose, PoseInFrame, PosesInFrame, Quaternion, SceneEntity, SceneUpdate,
-                               Timestamp, Vector3)
+from foxglove.channels import (
+    CompressedImageChannel,
+    FrameTransformsChannel,
+    LogChannel,
+    PoseInFrameChannel,
+    PosesInFrameChannel,
+    SceneUpdateChannel,
+)
+from foxglove.messages import (
+    Color,
+    CompressedImage,
+    CubePrimitive,
+    FrameTransform,
+    FrameTransforms,
+    Log,
+    LogLevel,
+    Pose,
+    PoseInFrame,
+    PosesInFrame,
+    Quaternion,
+    SceneEntity,
+    SceneUpdate,
+    Timestamp,
+    Vector3,
+)
 from foxglove.websocket import Capability, ServerListener
 from scipy.spatial.transform import Rotation
 

@@ -9,8 +9,18 @@ from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 from scipy.spatial.transform import Rotation
 
-from fisheye_camera.contract import (DIAGNOSTICS, GROUND_TRUTH, ODOM, PLANNER_STATUS, RENDER_STATUS,
-                                     SETPOINT, SIMULATOR_STATUS, VP_POSE, VP_STATUS, to_ns)
+from fisheye_camera.contract import (
+    DIAGNOSTICS,
+    GROUND_TRUTH,
+    ODOM,
+    PLANNER_STATUS,
+    RENDER_STATUS,
+    SETPOINT,
+    SIMULATOR_STATUS,
+    VP_POSE,
+    VP_STATUS,
+    to_ns,
+)
 
 ERROR_LEVEL = 2
 NS = 1e9

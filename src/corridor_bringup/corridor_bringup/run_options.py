@@ -124,7 +124,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--scene", default=run["scene"], help="scene name or path (corridor_world scene file)")
     p.add_argument("--seed", type=int, default=0, help="seed of the simulator's sensor noise")
     p.add_argument("--duration", type=float, default=150.0, help="sim seconds at most, as the seed")
-    p.add_argument("--vision-period", type=float, default=run["vision_period_s"], help="sim seconds between vision instants")
+    p.add_argument("--vision-period", type=float, default=run["vision_period_s"],
+                   help="sim seconds between vision instants")
     p.add_argument("--resolution", default=f"{run['width']}x{run['height']}", help="fisheye image WxH, W >= H")
     p.add_argument("--out", default="bags", help="folder of the run folders")
     p.add_argument("--name", default="", help="run folder name; empty: <date>-<time>_<scene>_seed<N>")

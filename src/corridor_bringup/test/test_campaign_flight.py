@@ -9,9 +9,21 @@ import time
 from pathlib import Path
 
 import pytest
+
 from corridor_bringup import campaign_flight
-from corridor_bringup.campaign_flight import (DIED, FAILED, OK, TIMEOUT, complete_summary, flight_env,
-                                              flight_processes, fly, previous, run_process, stop_leftovers)
+from corridor_bringup.campaign_flight import (
+    DIED,
+    FAILED,
+    OK,
+    TIMEOUT,
+    complete_summary,
+    flight_env,
+    flight_processes,
+    fly,
+    previous,
+    run_process,
+    stop_leftovers,
+)
 from corridor_bringup.campaign_report import cell_stats, report_md, write_tables
 from corridor_bringup.campaign_spec import Flight
 

@@ -2,6 +2,7 @@
 from pathlib import Path
 
 import pytest
+
 from corridor_bringup.campaign_spec import (
     DEFAULT_TIMEOUT_S,
     load_spec,

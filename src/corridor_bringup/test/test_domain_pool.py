@@ -10,6 +10,8 @@ import textwrap
 from pathlib import Path
 
 import pytest
+
+from corridor_bringup import domain_pool
 from corridor_bringup.domain_pool import (
     DomainBusy,
     acquire,
@@ -17,8 +19,6 @@ from corridor_bringup.domain_pool import (
     requested_domain,
     rtps_discovery_ports,
 )
-
-from corridor_bringup import domain_pool
 
 HOLDER = textwrap.dedent("""
     import sys, time

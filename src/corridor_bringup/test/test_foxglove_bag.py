@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 import rclpy
 import yaml
+from foxglove_client import Decoder, collect, double
 from mcap.reader import make_reader
 from rclpy.parameter import Parameter
 from rosbags.highlevel import AnyReader
@@ -22,7 +23,6 @@ from corridor_bringup.recorder_node import RecorderNode
 from corridor_world.boxes import scene_boxes
 from corridor_world.scene import load_scene
 from fisheye_camera.contract import FOXGLOVE_SCENE, FOXGLOVE_TF, GROUND_TRUTH, SCENE_MARKERS
-from foxglove_client import Decoder, collect, double
 
 TS = get_typestore(Stores.ROS2_JAZZY)
 CUBE = 1
@@ -82,7 +82,8 @@ def odometry(t_ns: int, x: float) -> bytes:
     Time, Header = TS.types["builtin_interfaces/msg/Time"], TS.types["std_msgs/msg/Header"]
     zero = TS.types["geometry_msgs/msg/Vector3"](x=0.0, y=0.0, z=0.0)
     msg = TS.types["nav_msgs/msg/Odometry"](
-        header=Header(stamp=Time(sec=t_ns // 10**9, nanosec=t_ns % 10**9), frame_id="world"), child_frame_id="base_link",
+        header=Header(stamp=Time(sec=t_ns // 10**9, nanosec=t_ns % 10**9), frame_id="world"),
+        child_frame_id="base_link",
         pose=TS.types["geometry_msgs/msg/PoseWithCovariance"](
             pose=TS.types["geometry_msgs/msg/Pose"](position=TS.types["geometry_msgs/msg/Point"](x=x, y=0.0, z=1.5),
                                                     orientation=TS.types["geometry_msgs/msg/Quaternion"](

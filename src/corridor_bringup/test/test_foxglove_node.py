@@ -11,6 +11,7 @@ import cv2
 import numpy as np
 import pytest
 import rclpy
+from foxglove_client import Decoder, collect, double
 from nav_msgs.msg import Odometry
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
@@ -22,7 +23,6 @@ from corridor_world.scene import load_scene
 from fisheye_camera import contract
 from fisheye_camera.ros import QOS
 from fisheye_render.node import RenderNode
-from foxglove_client import Decoder, collect, double
 from vp_attitude.node import VpAttitudeNode
 
 REPO = Path(__file__).resolve().parents[3]

@@ -7,10 +7,11 @@ convention). The mount on the vehicle is in ``mount.py``.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
+
 
 @dataclass(frozen=True)
 class FisheyeModel:

@@ -5,7 +5,6 @@ import importlib.util
 from pathlib import Path
 
 import yaml
-
 from ament_index_python.packages import PackageNotFoundError, get_package_share_directory
 
 

@@ -14,10 +14,7 @@ import threading
 import time
 
 import rclpy
-from corridor_world.scene import load_scene
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from fisheye_camera.mount import BASE_FRAME, WORLD_FRAME
-from fisheye_camera.ros import QOS, declare_from_yaml, set_stamp, stamp_ns
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
@@ -28,7 +25,10 @@ from rclpy.signals import SignalHandlerOptions
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import Range
 
+from corridor_world.scene import load_scene
 from fisheye_camera import contract
+from fisheye_camera.mount import BASE_FRAME, WORLD_FRAME
+from fisheye_camera.ros import QOS, declare_from_yaml, set_stamp, stamp_ns
 from quad_dynamics.lockstep import STOP_MAX_SIM_TIME, Event, Lockstep, Phase, Schedule
 from quad_dynamics.model import body_velocity, quaternion
 from quad_dynamics.params import load_filter, load_gains, load_profile, load_vehicle

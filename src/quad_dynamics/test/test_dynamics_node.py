@@ -9,11 +9,8 @@ import pytest
 import rclpy
 from ament_index_python.packages import get_package_prefix
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from fisheye_camera.ros import QOS, stamp_ns
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
-from quad_dynamics.node import DynamicsNode
-from quad_dynamics.state import POSITION, YAW, Z
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -23,6 +20,9 @@ from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import Range
 
 from fisheye_camera import contract
+from fisheye_camera.ros import QOS, stamp_ns
+from quad_dynamics.node import DynamicsNode
+from quad_dynamics.state import POSITION, YAW, Z
 
 VISION_NS = 200_000_000  # 0.2 s vision period in these tests
 SUB_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)

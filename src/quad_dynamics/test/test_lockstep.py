@@ -1,6 +1,7 @@
 """The lockstep schedule without ROS: start-up gate, hold at t_k, accepted vs rejected setpoints,
 the timeout, free running, and the stop after mission complete, on a fake wall clock."""
 import pytest
+
 from quad_dynamics.lockstep import STOP_MAX_SIM_TIME, STOP_MISSION_COMPLETE, Event, Lockstep, Phase, Schedule
 
 V = 1_000_000_000  # vision period, ns

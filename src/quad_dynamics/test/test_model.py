@@ -4,6 +4,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+
 from quad_dynamics.model import ROTOR_SIGNS, Mixer, Quadrotor, euler_rates, quaternion, rotation_world_base
 from quad_dynamics.params import load_gains, load_vehicle
 from quad_dynamics.sim import QuadrotorSim

@@ -5,6 +5,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+
 from quad_dynamics.imu import Sensors
 from quad_dynamics.navigation import InertialNavigation, settled_at_rest, tilt_gain
 from quad_dynamics.params import load_filter, load_gains, load_profile, load_vehicle

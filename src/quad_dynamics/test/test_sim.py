@@ -5,6 +5,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+
 from quad_dynamics.model import ROTOR_SIGNS
 from quad_dynamics.params import load_gains, load_profile, load_vehicle
 from quad_dynamics.sim import QuadrotorSim
