@@ -18,16 +18,16 @@ class Progress:
     """What the monitor has seen of the run."""
 
     sim_time_s: float = 0.0
+    first_wall: float | None = None               # wall clock at the simulator's first status
     distance_m: float = 0.0
+    last_xyz: tuple[float, float, float] | None = None
     frames: int = 0
     rejected: int = 0
+    mission_complete: bool = False
     render_failures: int = 0
     lockstep_timeouts: int = 0
-    mission_complete: bool = False
-    stopped: bool = False
+    stopped: bool = False                         # the simulator stopped for good (defined end)
     crashed: bool = False
-    first_wall: float | None = None
-    last_xyz: tuple[float, float, float] | None = None
 
     def line(self, wall_s: float) -> str:
         """The progress line: sim time, distance, vision frames and every fault counter."""
