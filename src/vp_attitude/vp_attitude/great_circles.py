@@ -86,19 +86,19 @@ def extract_planes(edges: EdgePixels, params: VpParams, rng: np.random.Generator
     alive = np.ones(n_comp, dtype=bool)
     normals, support, length = [], [], []
     for _ in range(params.max_planes_per_component):
-        act = np.flatnonzero((point_plane < 0) & alive[edges.component])
-        counts = np.bincount(edges.component[act], minlength=n_comp)
+        act = np.flatnonzero((point_plane < 0) & alive.take(edges.component))
+        counts = np.bincount(edges.component.take(act), minlength=n_comp)
         alive &= counts >= params.min_plane_pixels
         cand = np.flatnonzero(alive)
         if cand.size == 0:
             break
         hyp, found = _hypothesise(edges, act, counts, cand, params, tol, rng)
         idx, key, inl, hyp = _refit(edges, act, cand, hyp, tol)
-        accept, sup, arc = _accept(edges.rays[idx], key, inl, found, len(cand), params, tol)
+        accept, sup, arc = _accept(edges.rays.take(idx, axis=0), key, inl, found, len(cand), params, tol)
         plane_id = np.full(len(cand), -1, dtype=np.int64)
         plane_id[accept] = len(support) + np.arange(int(accept.sum()))
-        take = inl & accept[key]
-        point_plane[idx[take]] = plane_id[key[take]]
+        take = inl & accept.take(key)
+        point_plane[idx.compress(take)] = plane_id.take(key.compress(take))
         normals.append(hyp[accept])
         support.extend(sup[accept].tolist())
         length.extend(np.degrees(arc[accept]).tolist())
@@ -121,16 +121,16 @@ def _hypothesise(
     n_hyp, n_score, k_all = params.plane_hypotheses, params.plane_score_points, len(cand)
     first = np.concatenate([[0], np.cumsum(counts)[:-1]])
     n_c, f_c = counts[cand], first[cand]
-    pairs = act[f_c[:, None, None] + (rng.random((k_all, n_hyp, 2)) * n_c[:, None, None]).astype(np.int64)]
-    h = np.cross(rays[pairs[..., 0]], rays[pairs[..., 1]])
+    pairs = act.take(f_c[:, None, None] + (rng.random((k_all, n_hyp, 2)) * n_c[:, None, None]).astype(np.int64))
+    h = np.cross(rays.take(pairs[..., 0], axis=0), rays.take(pairs[..., 1], axis=0))
     h_norm = np.linalg.norm(h, axis=-1)
     h /= np.maximum(h_norm, 1e-12)[..., None]
     valid = h_norm > tol.sin_sep
     for end in (0, 1):
-        valid &= np.abs(np.einsum("kmj,kmj->km", pnorm[pairs[..., end]], h)) > tol.cos_grad
-    sample = act[f_c[:, None] + (rng.random((k_all, n_score)) * n_c[:, None]).astype(np.int64)]
-    d = np.abs(h @ rays[sample].transpose(0, 2, 1)) < tol.sin_tol
-    g = np.abs(h @ pnorm[sample].transpose(0, 2, 1)) > tol.cos_grad
+        valid &= np.abs(np.einsum("kmj,kmj->km", pnorm.take(pairs[..., end], axis=0), h)) > tol.cos_grad
+    sample = act.take(f_c[:, None] + (rng.random((k_all, n_score)) * n_c[:, None]).astype(np.int64))
+    d = np.abs(h @ rays.take(sample, axis=0).transpose(0, 2, 1)) < tol.sin_tol
+    g = np.abs(h @ pnorm.take(sample, axis=0).transpose(0, 2, 1)) > tol.cos_grad
     score = np.where(valid, (d & g).view(np.uint8).sum(axis=-1, dtype=np.int32), -1)
     best = np.argmax(score, axis=1)
     return h[np.arange(k_all), best], score[np.arange(k_all), best] > 0
@@ -142,23 +142,27 @@ def _refit(
     """Two SVD refits of each hypothesis on its inliers among its component's free pixels.
 
     Returns (pixel indices near a hypothesis, their hypothesis, inlier mask, refitted normals)."""
-    comp_a = edges.component[act]
+    comp_a = edges.component.take(act)
     k_all = len(cand)
     slot = np.full(len(edges.starts) - 1, -1, dtype=np.int64)
     slot[cand] = np.arange(k_all)
-    on = slot[comp_a] >= 0
-    idx, key = act[on], slot[comp_a[on]]
-    near = _inliers(edges.rays[idx], edges.pixel_normals[idx], hyp[key], 3.0 * tol.sin_tol, tol.cos_grad)
-    idx, key = idx[near], key[near]
-    r_i, g_i = edges.rays[idx], edges.pixel_normals[idx]
+    key = slot.take(comp_a)
+    on = key >= 0
+    idx, key = act.compress(on), key.compress(on)
+    near = _inliers(
+        edges.rays.take(idx, axis=0), edges.pixel_normals.take(idx, axis=0), hyp.take(key, axis=0),
+        3.0 * tol.sin_tol, tol.cos_grad,
+    )
+    idx, key = idx.compress(near), key.compress(near)
+    r_i, g_i = edges.rays.take(idx, axis=0), edges.pixel_normals.take(idx, axis=0)
     for _refit_round in range(2):
-        inl = _inliers(r_i, g_i, hyp[key], tol.sin_tol, tol.cos_grad)
-        r_in = r_i[inl]
-        outer = (r_in[:, :, None] * r_in[:, None, :]).reshape(-1, 9)
-        scatter = _segment_sum(outer, key[inl], k_all).reshape(k_all, 3, 3)
-        enough = np.bincount(key[inl], minlength=k_all) >= 2
+        inl = _inliers(r_i, g_i, hyp.take(key, axis=0), tol.sin_tol, tol.cos_grad)
+        r_in, k_in = r_i.compress(inl, axis=0), key.compress(inl)
+        outer = np.einsum("ni,nj->nij", r_in, r_in).reshape(-1, 9)
+        scatter = _segment_sum(outer, k_in, k_all).reshape(k_all, 3, 3)
+        enough = np.bincount(k_in, minlength=k_all) >= 2
         hyp = np.where(enough[:, None], smallest_eigvec(scatter), hyp)
-    return idx, key, _inliers(r_i, g_i, hyp[key], tol.sin_tol, tol.cos_grad), hyp
+    return idx, key, _inliers(r_i, g_i, hyp.take(key, axis=0), tol.sin_tol, tol.cos_grad), hyp
 
 
 def _accept(
@@ -166,9 +170,10 @@ def _accept(
     tol: _Tolerances,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Planes with enough inlier pixels over a long enough arc; (accept, support, arc in rad)."""
-    sup = np.bincount(key[inl], minlength=k_all)
-    mean = _segment_sum(r_i[inl], key[inl], k_all)
+    r_in, k_in = r_i.compress(inl, axis=0), key.compress(inl)
+    sup = np.bincount(k_in, minlength=k_all)
+    mean = _segment_sum(r_in, k_in, k_all)
     mean /= np.maximum(np.linalg.norm(mean, axis=1, keepdims=True), 1e-12)
-    cos_min = _segment_min(np.einsum("ij,ij->i", r_i[inl], mean[key[inl]]), key[inl], k_all)
+    cos_min = _segment_min(np.einsum("ij,ij->i", r_in, mean.take(k_in, axis=0)), k_in, k_all)
     arc = 2.0 * np.arccos(np.clip(cos_min, -1.0, 1.0))
     return found & (sup >= params.min_plane_pixels) & (arc >= tol.min_len), sup, arc
