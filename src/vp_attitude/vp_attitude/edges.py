@@ -86,28 +86,29 @@ def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> Edg
     found = cv2.findNonZero(edges)
     uv = np.zeros((0, 2), np.int32) if found is None else found.reshape(-1, 2)
     flat = uv[:, 1] * model.width + uv[:, 0]
-    gx = dx.reshape(-1)[flat].astype(np.float32)
-    gy = dy.reshape(-1)[flat].astype(np.float32)
+    gx = dx.reshape(-1).take(flat).astype(np.float32)
+    gy = dy.reshape(-1).take(flat).astype(np.float32)
     junction = _junctions(uv, gx, gy, model, params.junction_angle_deg)
-    edges.reshape(-1)[flat[junction]] = 0
-    uv, flat, gx, gy = uv[~junction], flat[~junction], gx[~junction], gy[~junction]
+    edges.reshape(-1)[flat.compress(junction)] = 0
+    free = np.flatnonzero(~junction)
 
     _, labels = cv2.connectedComponents(edges, connectivity=8, ltype=cv2.CV_32S)
-    lab = labels.reshape(-1)[flat]
+    lab = labels.reshape(-1).take(flat.take(free))
     area = np.bincount(lab, minlength=1)
     keep = area >= params.min_component_pixels
     keep[0] = False
-    sel = keep[lab]
-    order = np.argsort(lab[sel].astype(np.uint16 if len(area) <= 1 << 16 else np.int64), kind="stable")
-    uv, gx, gy = uv[sel][order], gx[sel][order], gy[sel][order]
-    component = (np.cumsum(keep) - 1)[lab[sel][order]]
-    starts = np.concatenate([[0], np.cumsum(area[keep])]).astype(np.int64)
+    sel = keep.take(lab)
+    lab = lab.compress(sel)
+    order = np.argsort(lab.astype(np.uint16 if len(area) <= 1 << 16 else np.int64), kind="stable")
+    pick = free.compress(sel).take(order)
+    gx, gy, flat = gx.take(pick), gy.take(pick), flat.take(pick)
+    component = (np.cumsum(keep) - 1).take(lab.take(order))
+    starts = np.concatenate([[0], np.cumsum(area.compress(keep))]).astype(np.int64)
 
-    us, vs = uv[:, 0], uv[:, 1]
-    table = _ray_table(model).reshape(-1, 3, 3)[vs * model.width + us]
+    table = _ray_table(model).reshape(-1, 3, 3).take(flat, axis=0)
     rays = table[:, 0].astype(np.float64)
     return EdgePixels(
-        pixels=uv,
+        pixels=uv.take(pick, axis=0),
         rays=rays,
         pixel_normals=_gradient_normals(gx, gy, rays, table[:, 1], table[:, 2]),
         component=component.astype(np.int64),
@@ -133,12 +134,12 @@ def _junctions(uv: np.ndarray, gx: np.ndarray, gy: np.ndarray, model: FisheyeMod
     limit = np.float32(np.cos(np.radians(2.0 * angle_deg)))
     junction = norm2 == 0.0
     for offset in (1, stride - 1, stride, stride + 1):
-        nb = index[base + offset]
+        nb = index.take(base + offset)
         i = np.flatnonzero(nb >= 0)
-        j = nb[i]
-        bad = c2[i] * c2[j] + s2[i] * s2[j] < limit
-        junction[i[bad]] = True
-        junction[j[bad]] = True
+        j = nb.take(i)
+        bad = c2.take(i) * c2.take(j) + s2.take(i) * s2.take(j) < limit
+        junction[i.compress(bad)] = True
+        junction[j.compress(bad)] = True
     return junction
 
 
