@@ -53,9 +53,11 @@ def _segment_min(values: np.ndarray, keys: np.ndarray, count: int) -> np.ndarray
 
 def _inliers(rays, pixel_normals, normals, sin_tol, cos_grad) -> np.ndarray:
     """Rays within the angular tolerance of their plane with a consistent gradient."""
-    d = np.abs(np.einsum("ij,ij->i", rays, normals))
-    g = np.abs(np.einsum("ij,ij->i", pixel_normals, normals))
-    return (d < sin_tol) & (g > cos_grad)
+    d = np.einsum("ij,ij->i", rays, normals)
+    inlier = np.abs(d, out=d) < sin_tol
+    np.einsum("ij,ij->i", pixel_normals, normals, out=d)
+    inlier &= np.abs(d, out=d) > cos_grad
+    return inlier
 
 
 @dataclass(frozen=True)
@@ -129,9 +131,11 @@ def _hypothesise(
     for end in (0, 1):
         valid &= np.abs(np.einsum("kmj,kmj->km", pnorm.take(pairs[..., end], axis=0), h)) > tol.cos_grad
     sample = act.take(f_c[:, None] + (rng.random((k_all, n_score)) * n_c[:, None]).astype(np.int64))
-    d = np.abs(h @ rays.take(sample, axis=0).transpose(0, 2, 1)) < tol.sin_tol
-    g = np.abs(h @ pnorm.take(sample, axis=0).transpose(0, 2, 1)) > tol.cos_grad
-    score = np.where(valid, (d & g).view(np.uint8).sum(axis=-1, dtype=np.int32), -1)
+    dots = h @ rays.take(sample, axis=0).transpose(0, 2, 1)  # one (K, hyp, score) buffer, reused in place
+    hit = np.abs(dots, out=dots) < tol.sin_tol
+    np.matmul(h, pnorm.take(sample, axis=0).transpose(0, 2, 1), out=dots)
+    hit &= np.abs(dots, out=dots) > tol.cos_grad
+    score = np.where(valid, hit.view(np.uint8).sum(axis=-1, dtype=np.int32), -1)
     best = np.argmax(score, axis=1)
     return h[np.arange(k_all), best], score[np.arange(k_all), best] > 0
 
