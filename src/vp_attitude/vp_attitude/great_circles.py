@@ -143,7 +143,8 @@ def _hypothesise(
 def _refit(
     edges: EdgePixels, act: np.ndarray, cand: np.ndarray, hyp: np.ndarray, tol: _Tolerances
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Two SVD refits of each hypothesis on its inliers among its component's free pixels.
+    """Two SVD refits of each hypothesis on its inliers among its component's free pixels (the
+    second only where the first moved the inliers: the same inliers give the same refit).
 
     Returns (pixel indices near a hypothesis, their hypothesis, inlier mask, refitted normals)."""
     comp_a = edges.component.take(act)
@@ -159,14 +160,18 @@ def _refit(
     )
     idx, key = idx.compress(near), key.compress(near)
     r_i, g_i = edges.rays.take(idx, axis=0), edges.pixel_normals.take(idx, axis=0)
+    inl = _inliers(r_i, g_i, hyp.take(key, axis=0), tol.sin_tol, tol.cos_grad)
+    redo, hyp = np.ones(k_all, dtype=bool), hyp.copy()
     for _refit_round in range(2):
-        inl = _inliers(r_i, g_i, hyp.take(key, axis=0), tol.sin_tol, tol.cos_grad)
-        r_in, k_in = r_i.compress(inl, axis=0), key.compress(inl)
+        use = inl & redo.take(key)
+        r_in, k_in = r_i.compress(use, axis=0), key.compress(use)
         outer = np.einsum("ni,nj->nij", r_in, r_in).reshape(-1, 9)
         scatter = _segment_sum(outer, k_in, k_all).reshape(k_all, 3, 3)
-        enough = np.bincount(k_in, minlength=k_all) >= 2
-        hyp = np.where(enough[:, None], smallest_eigvec(scatter), hyp)
-    return idx, key, _inliers(r_i, g_i, hyp.take(key, axis=0), tol.sin_tol, tol.cos_grad), hyp
+        redo &= np.bincount(k_in, minlength=k_all) >= 2
+        hyp[redo] = smallest_eigvec(scatter[redo])
+        was, inl = inl, _inliers(r_i, g_i, hyp.take(key, axis=0), tol.sin_tol, tol.cos_grad)
+        redo = np.bincount(key.compress(was != inl), minlength=k_all) > 0  # same inliers: same refit
+    return idx, key, inl, hyp
 
 
 def _accept(
