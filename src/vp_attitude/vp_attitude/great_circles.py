@@ -27,6 +27,14 @@ class Planes:
     point_plane: np.ndarray   # (N,) plane index of every edge pixel, -1 if none
 
 
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a x b over the last axis of broadcastable (..., 3) arrays (np.cross's result, at a
+    fraction of its per-call cost on the small arrays of the vanishing stage)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
 def smallest_eigvec(scatter: np.ndarray) -> np.ndarray:
     """Unit eigenvector of the smallest eigenvalue of each (..., 3, 3) scatter matrix."""
     _, vecs = np.linalg.eigh(scatter)
@@ -124,7 +132,7 @@ def _hypothesise(
     first = np.concatenate([[0], np.cumsum(counts)[:-1]])
     n_c, f_c = counts[cand], first[cand]
     pairs = act.take(f_c[:, None, None] + (rng.random((k_all, n_hyp, 2)) * n_c[:, None, None]).astype(np.int64))
-    h = np.cross(rays.take(pairs[..., 0], axis=0), rays.take(pairs[..., 1], axis=0))
+    h = cross(rays.take(pairs[..., 0], axis=0), rays.take(pairs[..., 1], axis=0))
     h_norm = np.linalg.norm(h, axis=-1)
     h /= np.maximum(h_norm, 1e-12)[..., None]
     valid = h_norm > tol.sin_sep

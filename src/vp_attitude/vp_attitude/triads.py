@@ -23,6 +23,7 @@ from scipy.spatial.transform import Rotation
 
 from .params import VpParams
 from .rotation import order_rotation
+from .great_circles import cross
 from .vanishing import dominant_direction, orthogonal_direction
 
 
@@ -111,7 +112,7 @@ def refine_all(normals: np.ndarray, R: np.ndarray, threshold: float, iterations:
         r = np.take_along_axis(d, label[..., None], axis=2)[..., 0]
         used = np.abs(r) < threshold
         c = np.take_along_axis(R.transpose(0, 2, 1), label[..., None], axis=1)  # (S, n, 3): r_label(i)
-        J = np.cross(c, normals[None]) * used[..., None]
+        J = cross(c, normals[None]) * used[..., None]
         JtJ = J.transpose(0, 2, 1) @ J
         eig = np.linalg.eigvalsh(JtJ)
         ok = (used.sum(axis=1) >= 3) & (eig[:, 0] > 1e-8 * eig[:, 2])

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from .great_circles import smallest_eigvec
+from .great_circles import cross, smallest_eigvec
 
 
 def ransac_iterations(confidence: float, inlier_ratio: float, sample_size: int = 2) -> int:
@@ -45,7 +45,8 @@ def dominant_direction(
         return None, none
     k = min(ransac_iterations(confidence, inlier_ratio), max_iterations)
     pairs = rng.integers(0, n, size=(k, 2))
-    best = _most_voted(normals, np.cross(normals[pairs[:, 0]], normals[pairs[:, 1]]), threshold, min_separation_deg)
+    v = cross(normals.take(pairs[:, 0], axis=0), normals.take(pairs[:, 1], axis=0))
+    best = _most_voted(normals, v, threshold, min_separation_deg)
     if best is None:
         return None, none
     return _refit(normals, best, threshold)
@@ -58,7 +59,7 @@ def orthogonal_direction(
     """Best direction orthogonal to `first`: every normal n (of `generators`, default all)
     gives v = first x n, voted on by all normals."""
     gen = normals if generators is None else generators
-    best = _most_voted(normals, np.cross(first, gen), threshold, min_separation_deg)
+    best = _most_voted(normals, cross(first, gen), threshold, min_separation_deg)
     if best is None:
         return None, np.zeros(len(normals), dtype=bool)
     v2, inl = _refit(normals, best, threshold)
@@ -73,8 +74,9 @@ def _most_voted(normals: np.ndarray, v: np.ndarray, threshold: float, min_separa
     ok = v_norm > math.sin(math.radians(min_separation_deg))
     if not ok.any():
         return None
-    v = v[ok] / v_norm[ok, None]
-    votes = (np.abs(normals @ v.T) < threshold).sum(axis=0)
+    v = v.compress(ok, axis=0) / v_norm.compress(ok)[:, None]
+    dots = normals @ v.T
+    votes = np.count_nonzero(np.abs(dots, out=dots) < threshold, axis=0)
     return v[np.argmax(votes)]
 
 
@@ -149,7 +151,7 @@ def normal_equations(
         return None
     n = normals[use]
     c = R[:, labels[use]].T
-    J = np.cross(c, n)
+    J = cross(c, n)
     JtJ = J.T @ J
     if np.linalg.cond(JtJ) > 1e8:
         return None
