@@ -143,11 +143,19 @@ def _junctions(uv: np.ndarray, gx: np.ndarray, gy: np.ndarray, model: FisheyeMod
     return junction
 
 
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a x b over the last axis of broadcastable (..., 3) arrays (np.cross's result, in about half
+    its time)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
 def _gradient_normals(
     gx: np.ndarray, gy: np.ndarray, rays: np.ndarray, d_du: np.ndarray, d_dv: np.ndarray
 ) -> np.ndarray:
     """Normal of the great circle through each ray along the edge's image tangent (-gy, gx)
     (Sobel gradient): ray x (d ray / d tangent)."""
     ahead = d_du * (-gy)[:, None] + d_dv * gx[:, None]
-    n = np.cross(rays, ahead.astype(np.float64))
+    n = cross(rays, ahead.astype(np.float64))
     return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)

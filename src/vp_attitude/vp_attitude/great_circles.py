@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .edges import EdgePixels
+from .edges import EdgePixels, cross
 from .params import VpParams
 
 
@@ -25,14 +25,6 @@ class Planes:
     support: np.ndarray       # (P,) inlier pixels
     length_deg: np.ndarray    # (P,) angular length of the inlier arc
     point_plane: np.ndarray   # (N,) plane index of every edge pixel, -1 if none
-
-
-def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """a x b over the last axis of broadcastable (..., 3) arrays (np.cross's result, at a
-    fraction of its per-call cost on the small arrays of the vanishing stage)."""
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
 
 
 def smallest_eigvec(scatter: np.ndarray) -> np.ndarray:

@@ -21,9 +21,9 @@ import math
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from .edges import cross
 from .params import VpParams
 from .rotation import order_rotation
-from .great_circles import cross
 from .vanishing import dominant_direction, orthogonal_direction
 
 

@@ -11,7 +11,8 @@ import math
 
 import numpy as np
 
-from .great_circles import cross, smallest_eigvec
+from .edges import cross
+from .great_circles import smallest_eigvec
 
 
 def ransac_iterations(confidence: float, inlier_ratio: float, sample_size: int = 2) -> int:
