@@ -1,13 +1,15 @@
 """Stage 1: edge pixels on the unit sphere (seed §3.1).
 
 Canny on the grey image inside the image circle, minus a margin at the rim (the rim
-is itself a great circle whose normal is the optical axis). Edge pixels are grouped
+is itself a great circle whose normal is the optical axis); only the circle's bounding
+box is processed, the fisheye sees nothing outside it. Edge pixels are grouped
 in 8-connected components and lifted to unit rays with the equidistant model
 (theta = r / f); each pixel also gets the normal of the great circle its gradient
 suggests (the seed's use of the Canny gradient for robustness).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -30,25 +32,48 @@ class EdgePixels:
     starts: np.ndarray        # (C + 1,) first index of each component, then N
 
 
+BOX_PAD_PX = 4
+"""Pixels kept around the image circle's bounding box: the blur, Sobel and Canny's non-maximum
+suppression each read one pixel further, so the edges inside the circle (its rim included)
+are those of the whole image."""
+
+
+@lru_cache(maxsize=8)
+def circle_box(model: FisheyeModel) -> tuple[slice, slice]:
+    """Rows and columns of the image circle's bounding box widened by BOX_PAD_PX, within the image."""
+    radius = min(model.width, model.height) / 2.0 + BOX_PAD_PX
+    return (
+        slice(max(0, math.floor(model.cy - radius)), min(model.height, math.ceil(model.cy + radius) + 1)),
+        slice(max(0, math.floor(model.cx - radius)), min(model.width, math.ceil(model.cx + radius) + 1)),
+    )
+
+
+def _box_pixels(model: FisheyeModel) -> np.ndarray:
+    """(h * w, 2) float u, v of the pixel centres of circle_box, row by row."""
+    rows, cols = circle_box(model)
+    v, u = np.mgrid[rows, cols]
+    return np.column_stack([u.ravel(), v.ravel()]).astype(float)
+
+
 @lru_cache(maxsize=8)
 def _ray_table(model: FisheyeModel) -> np.ndarray:
-    """(H, W, 3, 3) float32: the unit ray of every pixel centre, and its derivatives along u
-    and along v (central differences over half a pixel)."""
-    v, u = np.mgrid[0 : model.height, 0 : model.width]
-    pixels = np.column_stack([u.ravel(), v.ravel()]).astype(float)
+    """(h * w, 3, 3) float32 over circle_box: the unit ray of every pixel centre, and its
+    derivatives along u and along v (central differences over half a pixel)."""
+    pixels = _box_pixels(model)
     table = [model.lift(pixels)]
     for step in ([0.5, 0.0], [0.0, 0.5]):
         table.append(model.lift(pixels + step) - model.lift(pixels - step))
-    return np.stack(table, axis=1).astype(np.float32).reshape(model.height, model.width, 3, 3)
+    return np.stack(table, axis=1).astype(np.float32)
 
 
 @lru_cache(maxsize=32)
 def rim_mask(model: FisheyeModel, margin_px: float) -> np.ndarray:
-    """uint8 mask, 255 strictly inside the image circle shrunk by margin_px."""
-    v, u = np.mgrid[0 : model.height, 0 : model.width]
+    """uint8 mask over circle_box, 255 strictly inside the image circle shrunk by margin_px."""
+    rows, cols = circle_box(model)
+    u, v = _box_pixels(model).T
     radius = min(model.width, model.height) / 2.0 - margin_px
     inside = np.hypot(u - model.cx, v - model.cy) < radius
-    return np.where(inside, 255, 0).astype(np.uint8)
+    return np.where(inside, 255, 0).astype(np.uint8).reshape(rows.stop - rows.start, cols.stop - cols.start)
 
 
 def to_gray(image: np.ndarray) -> np.ndarray:
@@ -74,6 +99,8 @@ def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> Edg
 
     The Canny thresholds hold for images whose bright level (99th percentile) reaches
     `canny_reference_level`; darker images get proportionally lower ones (gradients scale with light)."""
+    rows, cols = circle_box(model)
+    gray = gray[rows, cols]
     if params.blur_kernel > 1:
         k = params.blur_kernel | 1
         gray = cv2.GaussianBlur(gray, (k, k), 0)
@@ -85,10 +112,10 @@ def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> Edg
     edges = cv2.bitwise_and(edges, mask)
     found = cv2.findNonZero(edges)
     uv = np.zeros((0, 2), np.int32) if found is None else found.reshape(-1, 2)
-    flat = uv[:, 1] * model.width + uv[:, 0]
+    flat = uv[:, 1] * gray.shape[1] + uv[:, 0]
     gx = dx.reshape(-1).take(flat).astype(np.float32)
     gy = dy.reshape(-1).take(flat).astype(np.float32)
-    junction = _junctions(uv, gx, gy, model, params.junction_angle_deg)
+    junction = _junctions(uv, gx, gy, gray.shape, params.junction_angle_deg)
     edges.reshape(-1)[flat.compress(junction)] = 0
     free = np.flatnonzero(~junction)
 
@@ -105,10 +132,10 @@ def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> Edg
     component = (np.cumsum(keep) - 1).take(lab.take(order))
     starts = np.concatenate([[0], np.cumsum(area.compress(keep))]).astype(np.int64)
 
-    table = _ray_table(model).reshape(-1, 3, 3).take(flat, axis=0)
+    table = _ray_table(model).take(flat, axis=0)
     rays = table[:, 0].astype(np.float64)
     return EdgePixels(
-        pixels=uv.take(pick, axis=0),
+        pixels=uv.take(pick, axis=0) + np.array([cols.start, rows.start], np.int32),
         rays=rays,
         pixel_normals=_gradient_normals(gx, gy, rays, table[:, 1], table[:, 2]),
         component=component.astype(np.int64),
@@ -116,8 +143,9 @@ def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> Edg
     )
 
 
-def _junctions(uv: np.ndarray, gx: np.ndarray, gy: np.ndarray, model: FisheyeModel, angle_deg: float) -> np.ndarray:
-    """Edge pixels with an 8-neighbour whose edge orientation differs by more than angle_deg.
+def _junctions(uv: np.ndarray, gx: np.ndarray, gy: np.ndarray, shape: tuple[int, int], angle_deg: float) -> np.ndarray:
+    """Edge pixels (u, v in an image of `shape`) with an 8-neighbour whose edge orientation differs
+    by more than angle_deg.
 
     Removing them cuts crossings (tile corners, T-junctions) so each component follows one line.
     Orientations are compared as doubled angles (modulo 180 deg): cos 2a = gx^2 - gy^2, sin 2a = 2 gx gy
@@ -127,8 +155,8 @@ def _junctions(uv: np.ndarray, gx: np.ndarray, gy: np.ndarray, model: FisheyeMod
     norm2 = gx * gx + gy * gy
     safe = np.where(norm2 > 0.0, norm2, 1.0)
     c2, s2 = (gx * gx - gy * gy) / safe, 2.0 * gx * gy / safe
-    stride = model.width + 2
-    index = np.full((model.height + 2) * stride, -1, np.int32)
+    stride = shape[1] + 2
+    index = np.full((shape[0] + 2) * stride, -1, np.int32)
     base = (uv[:, 1] + 1) * stride + uv[:, 0] + 1
     index[base] = np.arange(n, dtype=np.int32)
     limit = np.float32(np.cos(np.radians(2.0 * angle_deg)))
