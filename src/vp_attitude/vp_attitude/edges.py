@@ -179,6 +179,12 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
 
 
+def norm(a: np.ndarray) -> np.ndarray:
+    """Euclidean length over the last axis of a (..., 3) array (np.linalg.norm's result, faster on
+    short rows)."""
+    return np.sqrt(a[..., 0] * a[..., 0] + a[..., 1] * a[..., 1] + a[..., 2] * a[..., 2])
+
+
 def _gradient_normals(
     gx: np.ndarray, gy: np.ndarray, rays: np.ndarray, d_du: np.ndarray, d_dv: np.ndarray
 ) -> np.ndarray:
@@ -186,4 +192,4 @@ def _gradient_normals(
     (Sobel gradient): ray x (d ray / d tangent)."""
     ahead = d_du * (-gy)[:, None] + d_dv * gx[:, None]
     n = cross(rays, ahead.astype(np.float64))
-    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+    return n / np.maximum(norm(n), 1e-12)[:, None]

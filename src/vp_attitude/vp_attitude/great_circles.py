@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .edges import EdgePixels, cross
+from .edges import EdgePixels, cross, norm
 from .params import VpParams
 
 
@@ -125,7 +125,7 @@ def _hypothesise(
     n_c, f_c = counts[cand], first[cand]
     pairs = act.take(f_c[:, None, None] + (rng.random((k_all, n_hyp, 2)) * n_c[:, None, None]).astype(np.int64))
     h = cross(rays.take(pairs[..., 0], axis=0), rays.take(pairs[..., 1], axis=0))
-    h_norm = np.linalg.norm(h, axis=-1)
+    h_norm = norm(h)
     h /= np.maximum(h_norm, 1e-12)[..., None]
     valid = h_norm > tol.sin_sep
     for end in (0, 1):
@@ -182,7 +182,7 @@ def _accept(
     r_in, k_in = r_i.compress(inl, axis=0), key.compress(inl)
     sup = np.bincount(k_in, minlength=k_all)
     mean = _segment_sum(r_in, k_in, k_all)
-    mean /= np.maximum(np.linalg.norm(mean, axis=1, keepdims=True), 1e-12)
+    mean /= np.maximum(norm(mean), 1e-12)[:, None]
     cos_min = _segment_min(np.einsum("ij,ij->i", r_in, mean.take(k_in, axis=0)), k_in, k_all)
     arc = 2.0 * np.arccos(np.clip(cos_min, -1.0, 1.0))
     return found & (sup >= params.min_plane_pixels) & (arc >= tol.min_len), sup, arc

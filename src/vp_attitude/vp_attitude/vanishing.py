@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from .edges import cross
+from .edges import cross, norm
 from .great_circles import smallest_eigvec
 
 
@@ -71,7 +71,7 @@ def orthogonal_direction(
 def _most_voted(normals: np.ndarray, v: np.ndarray, threshold: float, min_separation_deg: float) -> np.ndarray | None:
     """Of the candidate directions v = n_a x n_b (eq. 3.1), the unit one most normals vote for
     (|n . v| < threshold, eq. 3.2); near-parallel pairs (short v) are discarded."""
-    v_norm = np.linalg.norm(v, axis=1)
+    v_norm = norm(v)
     ok = v_norm > math.sin(math.radians(min_separation_deg))
     if not ok.any():
         return None
@@ -146,7 +146,8 @@ def normal_equations(
     normals: np.ndarray, labels: np.ndarray, R: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     """Residuals r_i = n_i . r_label(i) of the labelled normals, their Jacobian J_i = r_label(i) x n_i
-    for R <- exp([d]x) R, and J^T J; None with fewer than 3 labelled normals or a singular J^T J."""
+    for R <- exp([d]x) R, and J^T J; None with fewer than 3 labelled normals or a near-singular J^T J
+    (smallest eigenvalue below 1e-8 of the largest, as triads.refine_all)."""
     use = labels >= 0
     if use.sum() < 3:
         return None
@@ -154,7 +155,8 @@ def normal_equations(
     c = R[:, labels[use]].T
     J = cross(c, n)
     JtJ = J.T @ J
-    if np.linalg.cond(JtJ) > 1e8:
+    eig = np.linalg.eigvalsh(JtJ)
+    if not eig[0] > 1e-8 * eig[2]:
         return None
     return np.einsum("ij,ij->i", n, c), J, JtJ
 
