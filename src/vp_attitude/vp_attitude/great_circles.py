@@ -131,9 +131,10 @@ def _hypothesise(
     for end in (0, 1):
         valid &= np.abs(np.einsum("kmj,kmj->km", pnorm.take(pairs[..., end], axis=0), h)) > tol.cos_grad
     sample = act.take(f_c[:, None] + (rng.random((k_all, n_score)) * n_c[:, None]).astype(np.int64))
-    dots = h @ rays.take(sample, axis=0).transpose(0, 2, 1)  # one (K, hyp, score) buffer, reused in place
+    h32 = h.astype(np.float32)  # scored in single precision, in one (K, hyp, score) buffer reused in place
+    dots = h32 @ rays.take(sample, axis=0).astype(np.float32).transpose(0, 2, 1)
     hit = np.abs(dots, out=dots) < tol.sin_tol
-    np.matmul(h, pnorm.take(sample, axis=0).transpose(0, 2, 1), out=dots)
+    np.matmul(h32, pnorm.take(sample, axis=0).astype(np.float32).transpose(0, 2, 1), out=dots)
     hit &= np.abs(dots, out=dots) > tol.cos_grad
     score = np.where(valid, hit.view(np.uint8).sum(axis=-1, dtype=np.int32), -1)
     best = np.argmax(score, axis=1)
