@@ -6,7 +6,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from fisheye_camera.camera import FisheyeModel
-from vp_attitude.edges import EdgePixels, detect_edges
+from vp_attitude.edges import EdgePixels, cross, detect_edges, norm
 from vp_attitude.great_circles import extract_planes
 from vp_attitude.params import VpParams
 from vp_attitude.rotation import order_rotation, rotation_angle_deg
@@ -143,6 +143,28 @@ def test_rim_is_masked() -> None:
     img = np.where(np.hypot(u - model.cx, v - model.cy) < 240, 200, 0).astype(np.uint8)
     edges = detect_edges(img, model, PARAMS)
     assert len(edges.rays) == 0
+
+
+def test_edge_pixels_are_full_image_pixels_with_their_rays() -> None:
+    """Only the image circle's box is processed, yet pixels are the full image's and rays their lifts."""
+    model = FisheyeModel.default()
+    v, u = np.mgrid[0 : model.height, 0 : model.width]
+    img = np.where(np.hypot(u - model.cx, v - model.cy) < 240, 200, 0).astype(np.uint8)
+    img[140:340, 118:124] = 40   # a dark bar near the box's left side (the box starts at u = 75)
+    img[140:340, 500:506] = 40   # and one on the right
+    edges = detect_edges(img, model, PARAMS)
+    for lo, hi in ((115, 127), (497, 509)):
+        on_bar = (edges.pixels[:, 0] >= lo) & (edges.pixels[:, 0] <= hi)
+        assert on_bar.sum() >= 300  # both long sides of each bar, about 190 rows each
+    assert np.all((edges.pixels[:, 0] >= 115) & (edges.pixels[:, 0] <= 509))
+    np.testing.assert_allclose(edges.rays, model.lift(edges.pixels.astype(float)), atol=1e-6)
+
+
+def test_cross_and_norm_match_numpy() -> None:
+    rng = np.random.default_rng(3)
+    a, b = rng.standard_normal((5, 1, 3)), rng.standard_normal((4, 3))
+    np.testing.assert_array_equal(cross(a, b), np.cross(a, b))
+    np.testing.assert_allclose(norm(a), np.linalg.norm(a, axis=-1), rtol=1e-15)
 
 
 def test_params_reject_unknown_and_missing() -> None:
