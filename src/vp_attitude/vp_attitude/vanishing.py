@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 
+from .edges import cross, norm
 from .great_circles import smallest_eigvec
 
 
@@ -45,7 +46,8 @@ def dominant_direction(
         return None, none
     k = min(ransac_iterations(confidence, inlier_ratio), max_iterations)
     pairs = rng.integers(0, n, size=(k, 2))
-    best = _most_voted(normals, np.cross(normals[pairs[:, 0]], normals[pairs[:, 1]]), threshold, min_separation_deg)
+    v = cross(normals.take(pairs[:, 0], axis=0), normals.take(pairs[:, 1], axis=0))
+    best = _most_voted(normals, v, threshold, min_separation_deg)
     if best is None:
         return None, none
     return _refit(normals, best, threshold)
@@ -58,7 +60,7 @@ def orthogonal_direction(
     """Best direction orthogonal to `first`: every normal n (of `generators`, default all)
     gives v = first x n, voted on by all normals."""
     gen = normals if generators is None else generators
-    best = _most_voted(normals, np.cross(first, gen), threshold, min_separation_deg)
+    best = _most_voted(normals, cross(first, gen), threshold, min_separation_deg)
     if best is None:
         return None, np.zeros(len(normals), dtype=bool)
     v2, inl = _refit(normals, best, threshold)
@@ -69,12 +71,13 @@ def orthogonal_direction(
 def _most_voted(normals: np.ndarray, v: np.ndarray, threshold: float, min_separation_deg: float) -> np.ndarray | None:
     """Of the candidate directions v = n_a x n_b (eq. 3.1), the unit one most normals vote for
     (|n . v| < threshold, eq. 3.2); near-parallel pairs (short v) are discarded."""
-    v_norm = np.linalg.norm(v, axis=1)
+    v_norm = norm(v)
     ok = v_norm > math.sin(math.radians(min_separation_deg))
     if not ok.any():
         return None
-    v = v[ok] / v_norm[ok, None]
-    votes = (np.abs(normals @ v.T) < threshold).sum(axis=0)
+    v = v.compress(ok, axis=0) / v_norm.compress(ok)[:, None]
+    dots = normals @ v.T
+    votes = np.count_nonzero(np.abs(dots, out=dots) < threshold, axis=0)
     return v[np.argmax(votes)]
 
 
@@ -143,15 +146,17 @@ def normal_equations(
     normals: np.ndarray, labels: np.ndarray, R: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     """Residuals r_i = n_i . r_label(i) of the labelled normals, their Jacobian J_i = r_label(i) x n_i
-    for R <- exp([d]x) R, and J^T J; None with fewer than 3 labelled normals or a singular J^T J."""
+    for R <- exp([d]x) R, and J^T J; None with fewer than 3 labelled normals or a near-singular J^T J
+    (smallest eigenvalue below 1e-8 of the largest, as triads.refine_all)."""
     use = labels >= 0
     if use.sum() < 3:
         return None
     n = normals[use]
     c = R[:, labels[use]].T
-    J = np.cross(c, n)
+    J = cross(c, n)
     JtJ = J.T @ J
-    if np.linalg.cond(JtJ) > 1e8:
+    eig = np.linalg.eigvalsh(JtJ)
+    if not eig[0] > 1e-8 * eig[2]:
         return None
     return np.einsum("ij,ij->i", n, c), J, JtJ
 
