@@ -128,3 +128,65 @@ def test_live_replay_gives_the_offline_estimates(ros):
         q = poses[t].pose.orientation
         live = Rotation.from_quat([q.x, q.y, q.z, q.w]).as_matrix()
         np.testing.assert_allclose(live, result.R_cam_world, atol=1e-9)
+
+
+def drifting_copy(tmp_path: Path, deg_per_min: float) -> Path:
+    """The fixture bag with its /odom attitude turned about z by a yaw drift growing at
+    ``deg_per_min`` (as the drifting navigation estimate drifts), and its declared yaw variance
+    grown to match (at least 1 deg)."""
+    from rosbags.highlevel import AnyReader
+    from rosbags.typesys import Stores, get_typestore
+
+    ts = get_typestore(Stores.ROS2_JAZZY)
+    out = RunBag(tmp_path / "drifting")
+    with AnyReader([FIXTURE], default_typestore=ts) as reader:
+        for conn, _, raw in reader.messages():
+            if conn.topic == "/odom":
+                msg = reader.deserialize(raw, conn.msgtype)
+                t_s = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+                drift = np.radians(deg_per_min * t_s / 60.0)
+                q = msg.pose.pose.orientation
+                turned = Rotation.from_euler("z", drift) * Rotation.from_quat([q.x, q.y, q.z, q.w])
+                q.x, q.y, q.z, q.w = turned.as_quat()
+                cov = np.zeros(36)
+                cov[21] = cov[28] = np.radians(0.5) ** 2
+                cov[35] = max(np.radians(1.0), drift) ** 2
+                msg.pose.covariance = cov
+                raw = ts.serialize_cdr(msg, conn.msgtype)
+            out.write(conn.topic, raw)
+    out.close()
+    return tmp_path / "drifting"
+
+
+def test_labels_hold_through_the_turn_on_a_drifting_odom(ros, tmp_path):
+    """The fixture's 90-degree turn replayed with /odom drifting 20 deg/min in yaw (ten times the
+    mems profile): every frame is answered, the estimates stay on the true axes."""
+    ctx, executor, nodes = ros
+    bag = drifting_copy(tmp_path, 20.0)
+    truth = {f.stamp_ns: f.R_true for f in load_frames(FIXTURE)}
+
+    import rclpy
+    vision = VpAttitudeNode(context=ctx, parameter_overrides=[Parameter("use_sim_time", value=True)])
+    sink = rclpy.create_node("sink", context=ctx)
+    poses = {}
+    sink.create_subscription(PoseStamped, "/vp_attitude/pose",
+                             lambda m: poses.update({m.header.stamp.sec * 10**9 + m.header.stamp.nanosec: m}), QOS)
+    player = BagPlayer(bag, topics=["/clock", "/odom", "/fisheye/camera_info", "/fisheye/image_raw"],
+                       rate=0.0, wait_for="/vp_attitude/status", context=ctx)
+    for node in (vision, sink, player):
+        executor.add_node(node)
+        nodes.append(node)
+    deadline = time.monotonic() + 10
+    while player.count_subscribers("/fisheye/image_raw") < 1 and time.monotonic() < deadline:
+        executor.spin_once(timeout_sec=0.05)
+    player.play(executor)
+    player.spin_for(executor, 0.5)
+
+    assert player.reply_timeouts == 0
+    assert len(poses) >= 0.9 * len(truth)
+    errors = []
+    for t, pose in poses.items():
+        q = pose.pose.orientation
+        delta = Rotation.from_quat([q.x, q.y, q.z, q.w]).as_matrix() @ truth[t].T
+        errors.append(np.degrees(Rotation.from_matrix(delta).magnitude()))
+    assert max(errors) < 2.0, sorted(errors)[-3:]
