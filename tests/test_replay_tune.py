@@ -94,13 +94,12 @@ def test_bad_bags_are_clear_errors(tmp_path, capsys):
     assert "not a vp_attitude parameter" in capsys.readouterr().err
 
 
-def test_live_replay_gives_the_offline_estimates(ros):
-    ctx, executor, nodes = ros
-    frames = load_frames(FIXTURE)
-    params = VpParams.load()
-    offline = replay(frames, plane_stage(frames, params, None), params)
-
+def replay_live(ros, bag: Path) -> tuple[dict, list, BagPlayer]:
+    """Play ``bag``'s /clock, /odom, CameraInfo and images into a vp_attitude_node, each image once
+    the previous one is answered; the poses by stamp, the status stamps, and the player."""
     import rclpy
+
+    ctx, executor, nodes = ros
     vision = VpAttitudeNode(context=ctx, parameter_overrides=[Parameter("use_sim_time", value=True)])
     sink = rclpy.create_node("sink", context=ctx)
     poses, statuses = {}, []
@@ -110,7 +109,7 @@ def test_live_replay_gives_the_offline_estimates(ros):
 
     sink.create_subscription(PoseStamped, "/vp_attitude/pose", lambda m: poses.update({stamp(m.header): m}), QOS)
     sink.create_subscription(DiagnosticArray, "/vp_attitude/status", lambda m: statuses.append(stamp(m.header)), QOS)
-    player = BagPlayer(FIXTURE, topics=["/clock", "/odom", "/fisheye/camera_info", "/fisheye/image_raw"],
+    player = BagPlayer(bag, topics=["/clock", "/odom", "/fisheye/camera_info", "/fisheye/image_raw"],
                        rate=0.0, wait_for="/vp_attitude/status", context=ctx)
     for node in (vision, sink, player):
         executor.add_node(node)
@@ -120,6 +119,15 @@ def test_live_replay_gives_the_offline_estimates(ros):
         executor.spin_once(timeout_sec=0.05)
     player.play(executor)
     player.spin_for(executor, 0.5)
+    return poses, statuses, player
+
+
+def test_live_replay_gives_the_offline_estimates(ros):
+    frames = load_frames(FIXTURE)
+    params = VpParams.load()
+    offline = replay(frames, plane_stage(frames, params, None), params)
+
+    poses, statuses, player = replay_live(ros, FIXTURE)
 
     assert statuses == [f.stamp_ns for f in frames] and player.reply_timeouts == 0
     accepted = {f.stamp_ns: r for f, r in zip(frames, offline) if r.accepted}
@@ -161,28 +169,10 @@ def drifting_copy(tmp_path: Path, deg_per_min: float) -> Path:
 def test_labels_hold_through_the_turn_on_a_drifting_odom(ros, tmp_path):
     """The fixture's 90-degree turn replayed with /odom drifting 20 deg/min in yaw (ten times the
     mems profile): every frame is answered, the estimates stay on the true axes."""
-    ctx, executor, nodes = ros
-    bag = drifting_copy(tmp_path, 20.0)
     truth = {f.stamp_ns: f.R_true for f in load_frames(FIXTURE)}
+    poses, statuses, player = replay_live(ros, drifting_copy(tmp_path, 20.0))
 
-    import rclpy
-    vision = VpAttitudeNode(context=ctx, parameter_overrides=[Parameter("use_sim_time", value=True)])
-    sink = rclpy.create_node("sink", context=ctx)
-    poses = {}
-    sink.create_subscription(PoseStamped, "/vp_attitude/pose",
-                             lambda m: poses.update({m.header.stamp.sec * 10**9 + m.header.stamp.nanosec: m}), QOS)
-    player = BagPlayer(bag, topics=["/clock", "/odom", "/fisheye/camera_info", "/fisheye/image_raw"],
-                       rate=0.0, wait_for="/vp_attitude/status", context=ctx)
-    for node in (vision, sink, player):
-        executor.add_node(node)
-        nodes.append(node)
-    deadline = time.monotonic() + 10
-    while player.count_subscribers("/fisheye/image_raw") < 1 and time.monotonic() < deadline:
-        executor.spin_once(timeout_sec=0.05)
-    player.play(executor)
-    player.spin_for(executor, 0.5)
-
-    assert player.reply_timeouts == 0
+    assert statuses == sorted(truth) and player.reply_timeouts == 0
     assert len(poses) >= 0.9 * len(truth)
     errors = []
     for t, pose in poses.items():
