@@ -21,7 +21,8 @@ from fisheye_camera import contract
 from fisheye_camera.mount import p_world_cam
 
 END_ERROR_RANGE_M = 6.0
-"""End-wall distance errors count where the true distance is under this (issue's target range)."""
+"""m: ``end_distance_error_median_pct`` is taken over the frames whose true end-wall distance is
+under this (README, summary.json)."""
 
 
 @dataclass
