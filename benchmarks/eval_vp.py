@@ -39,8 +39,9 @@ from sensor_msgs.msg import CameraInfo, Image
 from corridor_world.scene import Scene, load_scene
 from fisheye_camera import contract
 from fisheye_camera.camera import FisheyeModel
+from fisheye_camera.messages import set_stamp, stamp_ns
 from fisheye_camera.mount import R_BASE_CAM
-from fisheye_camera.ros import QOS, set_stamp, stamp_ns
+from fisheye_camera.ros import QOS
 from fisheye_camera.share import run_defaults
 from fisheye_render.renderer import Renderer, render_with_retry
 from vp_attitude.node import VpAttitudeNode

@@ -18,7 +18,8 @@ from corridor_bringup.foxglove_view import FoxgloveView
 from corridor_world.scene import load_scene
 from fisheye_camera import contract
 from fisheye_camera.contract import cdr_stamp_ns, period_ns
-from fisheye_camera.ros import QOS, declare_from_yaml, image_array, spin, stamp_ns
+from fisheye_camera.messages import image_array, stamp_ns
+from fisheye_camera.ros import QOS, declare_from_yaml, spin
 
 
 def _position(p) -> tuple[float, float, float]:

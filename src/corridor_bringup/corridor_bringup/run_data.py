@@ -19,8 +19,8 @@ from fisheye_camera.contract import (
     SIMULATOR_STATUS,
     VP_POSE,
     VP_STATUS,
-    to_ns,
 )
+from fisheye_camera.messages import stamp_ns
 
 ERROR_LEVEL = 2
 NS = 1e9
@@ -52,13 +52,9 @@ class RunData:
     planner: dict[str, str] = field(default_factory=dict)    # the planner's last status values
 
 
-def _stamp(header) -> int:
-    return to_ns(header.stamp.sec, header.stamp.nanosec)
-
-
 def _pose_row(msg) -> tuple:
     p, q = msg.pose.pose.position, msg.pose.pose.orientation
-    return _stamp(msg.header), p.x, p.y, p.z, q.x, q.y, q.z, q.w
+    return stamp_ns(msg.header.stamp), p.x, p.y, p.z, q.x, q.y, q.z, q.w
 
 
 class _Collector:
@@ -78,12 +74,12 @@ class _Collector:
             self.odom.append(_pose_row(msg))
         elif topic == SETPOINT:
             p = msg.pose.position
-            self.sp.append((_stamp(msg.header), p.x, p.y, p.z))
+            self.sp.append((stamp_ns(msg.header.stamp), p.x, p.y, p.z))
         elif topic == VP_STATUS:
-            self.status.append((_stamp(msg.header), bool(msg.status) and msg.status[0].level == 0))
+            self.status.append((stamp_ns(msg.header.stamp), bool(msg.status) and msg.status[0].level == 0))
         elif topic == VP_POSE:
             q = msg.pose.orientation
-            self.poses.append((_stamp(msg.header), q.x, q.y, q.z, q.w))
+            self.poses.append((stamp_ns(msg.header.stamp), q.x, q.y, q.z, q.w))
         else:
             for s in msg.status:
                 self.add_status(s)

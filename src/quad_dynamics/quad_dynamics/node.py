@@ -27,8 +27,9 @@ from sensor_msgs.msg import Range
 
 from corridor_world.scene import load_scene
 from fisheye_camera import contract
+from fisheye_camera.messages import set_stamp, stamp_ns
 from fisheye_camera.mount import BASE_FRAME, WORLD_FRAME
-from fisheye_camera.ros import QOS, declare_from_yaml, set_stamp, stamp_ns
+from fisheye_camera.ros import QOS, declare_from_yaml
 from quad_dynamics.lockstep import STOP_MAX_SIM_TIME, Event, Lockstep, Phase, Schedule
 from quad_dynamics.model import body_velocity, quaternion
 from quad_dynamics.params import load_filter, load_gains, load_profile, load_vehicle

@@ -20,7 +20,8 @@ from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import Range
 
 from fisheye_camera import contract
-from fisheye_camera.ros import QOS, stamp_ns
+from fisheye_camera.messages import stamp_ns
+from fisheye_camera.ros import QOS
 from quad_dynamics.node import DynamicsNode
 from quad_dynamics.state import POSITION, YAW, Z
 

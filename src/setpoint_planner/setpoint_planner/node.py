@@ -15,8 +15,9 @@ from sensor_msgs.msg import Range
 
 from corridor_world.scene import load_scene
 from fisheye_camera import contract
+from fisheye_camera.messages import stamp_ns
 from fisheye_camera.mount import R_BASE_CAM, WORLD_FRAME, p_world_cam
-from fisheye_camera.ros import QOS, declare_from_yaml, spin, stamp_ns
+from fisheye_camera.ros import QOS, declare_from_yaml, spin
 from setpoint_planner.planner import CorridorFix, CorridorPlanner, Phase, PlannerParams
 
 SOURCES = {"heading_source": ("vision", "odometry"), "lateral_source": ("vision", "odometry"),

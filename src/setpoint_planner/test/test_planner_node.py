@@ -15,8 +15,9 @@ from rclpy.parameter import Parameter
 from scipy.spatial.transform import Rotation
 
 from fisheye_camera import contract
+from fisheye_camera.messages import set_stamp
 from fisheye_camera.mount import R_BASE_CAM
-from fisheye_camera.ros import QOS, set_stamp
+from fisheye_camera.ros import QOS
 from setpoint_planner.node import PlannerNode
 
 

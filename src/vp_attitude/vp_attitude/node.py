@@ -17,8 +17,9 @@ from sensor_msgs.msg import CameraInfo, Image
 
 from fisheye_camera import contract
 from fisheye_camera.contract import cdr_stamp_ns
+from fisheye_camera.messages import image_array, stamp_ns
 from fisheye_camera.mount import R_cam_world, mount_rotation
-from fisheye_camera.ros import QOS, declare_from_yaml, image_array, spin, stamp_ns
+from fisheye_camera.ros import QOS, declare_from_yaml, spin
 
 from .corridor_ros import CorridorPublisher
 from .estimator import REJECT_REASONS, VpResult, draw_debug, estimate_attitude, frame_rng

@@ -32,7 +32,7 @@ def camera_model(
 
 
 def estimator_image(array: np.ndarray, encoding: str) -> np.ndarray:
-    """The estimator's input from `fisheye_camera.ros.image_array`'s (H, W, C) view: (H, W) grey
+    """The estimator's input from `fisheye_camera.messages.image_array`'s (H, W, C) view: (H, W) grey
     for mono8, (H, W, 3) RGB otherwise (bgr8 channels reversed)."""
     if array.shape[2] == 1:
         return array[:, :, 0]

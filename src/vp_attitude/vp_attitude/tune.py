@@ -32,9 +32,11 @@ from rosbags.rosbag2 import ReaderError
 from rosbags.typesys import Stores, get_typestore
 
 from fisheye_camera.camera import FisheyeModel
+from fisheye_camera.messages import image_array, stamp_ns
 from fisheye_camera.mount import R_cam_world
 
 from .estimator import PLANE_STAGE_FIELDS, VpResult, attitude_from_planes, draw_debug, frame_rng, line_planes
+from .pairing import estimator_image
 from .params import VpParams
 from .prediction import AttitudePredictor, OdomAttitude
 from .rotation import rotation_angle_deg
@@ -66,12 +68,11 @@ def _attitude(odom) -> OdomAttitude:
 
 
 def _image(msg) -> np.ndarray:
-    channels = {"rgb8": 3, "mono8": 1}.get(msg.encoding)
-    if channels is None:
-        raise BagError(f"image encoding {msg.encoding!r}: expected rgb8 or mono8")
-    rows = np.asarray(msg.data, np.uint8).reshape(msg.height, msg.step)[:, : msg.width * channels]
-    image = rows.reshape(msg.height, msg.width, channels)
-    return image[:, :, 0] if channels == 1 else image
+    """The estimator's input from a recorded image, as the node makes it."""
+    try:
+        return estimator_image(image_array(msg), msg.encoding)
+    except ValueError as exc:
+        raise BagError(f"image stamped {stamp_ns(msg.header.stamp)} ns: {exc}") from None
 
 
 def load_frames(bag: Path) -> list[Frame]:
@@ -90,7 +91,7 @@ def load_frames(bag: Path) -> list[Frame]:
                     raise BagError(f"{bag}: no {topic} messages ({what} are needed to tune)")
             for conn, _, raw in reader.messages(connections=conns):
                 msg = reader.deserialize(raw, conn.msgtype)
-                t = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+                t = stamp_ns(msg.header.stamp)
                 if conn.topic == "/fisheye/image_raw":
                     images.append((t, _image(msg)))
                 elif conn.topic == "/fisheye/camera_info":
