@@ -86,6 +86,9 @@ def advance_step(R_world_corridor: np.ndarray, axis: np.ndarray, step_m: float) 
     return delta
 
 
+FIRST_AXIS = np.array([1.0, 0.0, 0.0])
+"""The first corridor's axis in the corridor frame (C's x)."""
+
 OUTLIERS_TO_REANCHOR = 3
 """Consecutive centre-line outliers after which the corridor poses are believed again (the
 centre line they jumped from was the wrong one)."""
@@ -115,7 +118,7 @@ class CorridorPlanner:
     def corridor_axis(self) -> np.ndarray:
         """The advance axis in the corridor frame: x first, then ±y after the turn."""
         if self.phase is Phase.FIRST_CORRIDOR or self.params.turn is None:
-            return np.array([1.0, 0.0, 0.0])
+            return FIRST_AXIS.copy()
         return self.corridor_axis_after_turn()
 
     def corridor_axis_after_turn(self) -> np.ndarray:
@@ -202,6 +205,9 @@ class CorridorPlanner:
     def _place_corridor(self, position: np.ndarray, fix: CorridorFix | None) -> None:
         """Centre line and end wall in the odometry frame from a corridor pose measured along the
         current corridor axis; otherwise they stay where the last one put them."""
+        if fix is not None and not self.aligned and np.allclose(fix.along, FIRST_AXIS):
+            self._place_turn(position, fix)
+            return
         usable = fix is not None and np.allclose(fix.along, self.corridor_axis()) and (
             fix.lateral_m is not None or fix.end_m is not None)
         if not usable:
@@ -220,6 +226,26 @@ class CorridorPlanner:
                 self.centre_line, self.centre_measured, self.outliers_in_row = centre, True, 0
         if fix.end_m is not None:
             self.end_wall = camera + fix.end_m * forward
+
+    def _place_turn(self, position: np.ndarray, fix: CorridorFix) -> None:
+        """While the vehicle yaws at the turn and still faces the first corridor: its corridor pose
+        re-places the held turn point, on the first corridor's centre line and turn_offset_m before
+        its end wall (seed §5.3), against the odometry's drift during the yaw. Until the new
+        corridor's own pose is seen, its centre line passes through that point."""
+        if fix.lateral_m is None and fix.end_m is None:
+            self.counters.corridor_dead_reckoned += 1
+            return
+        self.counters.corridor_fixes += 1
+        forward = advance_step(self.R_world_corridor, FIRST_AXIS, 1.0)
+        forward /= np.linalg.norm(forward)
+        left = np.array([-forward[1], forward[0], 0.0])
+        camera = position + fix.camera_offset
+        if fix.lateral_m is not None:
+            self.setpoint -= float(left @ (self.setpoint - camera) + fix.lateral_m) * left
+        if fix.end_m is not None:
+            self.setpoint += float(forward @ (camera - self.setpoint) + fix.end_m - self.params.turn_offset_m) * forward
+        if not self.centre_measured:
+            self.centre_line = self.setpoint.copy()
 
     def _distance_ahead(self, position: np.ndarray, range_front: float) -> float:
         """To the end wall: the front range, or the vision's end wall (inf before it was seen)."""

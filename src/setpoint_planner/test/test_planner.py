@@ -166,6 +166,26 @@ def test_vision_trigger_takes_the_turn_and_stops_from_the_end_wall_distance(turn
     np.testing.assert_allclose(sp.position, [38.8, sign * 8.0, 1.5])
 
 
+def test_the_held_turn_point_follows_the_first_corridors_pose_while_the_vehicle_yaws():
+    """During the yaw at the turn, a corridor pose still along the first corridor re-places the
+    held point (its centre line, turn_offset_m before its end wall) in the drifting odometry frame;
+    past 45 deg the new corridor's pose places its centre line."""
+    planner = CorridorPlanner(params("left", lateral="vision", trigger="vision"))
+    R = np.eye(3)
+    planner.advance_setpoint(np.array([37.6, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0, fix(0.0, 2.4))
+    assert planner.phase is Phase.LAST_CORRIDOR and not planner.aligned
+    R20 = Rotation.from_euler("z", np.radians(20.0)).as_matrix()
+    sp = planner.advance_setpoint(np.array([38.9, 0.15, 1.5]), R20, R_BASE_CAM, perfect_vision(R20), 9.0,
+                                  fix(0.05, 1.3))
+    np.testing.assert_allclose(sp.position, [39.0, 0.10, 1.5], atol=1e-9)
+    np.testing.assert_allclose(planner.centre_line, sp.position, atol=1e-9)
+    R60 = Rotation.from_euler("z", np.radians(60.0)).as_matrix()
+    sp = planner.advance_setpoint(np.array([39.05, 0.12, 1.5]), R60, R_BASE_CAM, perfect_vision(R60), 9.0,
+                                  fix(0.0, None, along=(0.0, 1.0, 0.0)))
+    np.testing.assert_allclose(sp.position, [39.05, 0.10, 1.5], atol=1e-9)
+    assert planner.counters.corridor_fixes == 3 and not planner.aligned
+
+
 def test_odometry_heading_ignores_the_vision():
     """heading_source odometry: the advance follows the odometry frame's x, whatever the vision says."""
     planner = CorridorPlanner(params(heading="odometry"))
