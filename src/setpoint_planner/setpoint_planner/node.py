@@ -60,7 +60,8 @@ class PlannerNode(Node):
             step_m=p["step_m"], altitude_m=p["altitude_m"], turn_distance_m=p["turn_distance_m"],
             stop_distance_m=p["stop_distance_m"], turn=scene.turn, turn_offset_m=scene.width / 2,
             align_deg=p["align_deg"], heading_source=p["heading_source"], lateral_source=p["lateral_source"],
-            turn_trigger=p["turn_trigger"], centre_jump_m=p["centre_jump_m"]))
+            turn_trigger=p["turn_trigger"], centre_jump_m=p["centre_jump_m"],
+            drift_lead=p["drift_lead"]))
         self.needs_corridor = "vision" in (p["lateral_source"], p["turn_trigger"])
         self.odom_raw: bytes | None = None
         self.range_raw: bytes | None = None

@@ -6,8 +6,8 @@ heading comes from the vision (eq. 4.1) or from the odometry frame's own axes; t
 setpoint is pulled to the centre line the vision's corridor pose places in the odometry
 frame (or left to drift, as in the seed); the turn and the stop (§5.3) come from the
 vision's end-wall distance or from the front range sensor. Between corridor poses the
-centre line and the end wall stay where the last one put them in the odometry frame
-(dead reckoning).
+end wall stays where the last one put it in the odometry frame, and the centre line moves
+on at the drift the last two showed (dead reckoning).
 """
 from __future__ import annotations
 
@@ -41,6 +41,7 @@ class PlannerParams:
     lateral_source: str      # 'vision' (centre line from the corridor pose) | 'odometry' (no lateral correction)
     turn_trigger: str        # 'vision' (end-wall distance of the corridor pose) | 'range' (front range sensor)
     centre_jump_m: float     # a corridor pose moving the known centre line by more than this is an outlier
+    drift_lead: float        # vision updates ahead the measured centre line is carried along its drift
 
 
 @dataclass(frozen=True)
@@ -109,6 +110,8 @@ class CorridorPlanner:
     centre_line: np.ndarray | None = None  # a point (x, y, z) of the current corridor's centre line, odometry frame
     end_wall: np.ndarray | None = None     # a point of its end wall, odometry frame
     centre_measured: bool = False      # the centre line came from a corridor pose (not the turn's setpoint)
+    centre_drift: float = 0.0          # its motion along the left axis per vision update (the odometry's drift), m
+    centre_update: int = 0             # counters.updates when it was last measured
     outliers_in_row: int = 0
 
     def __post_init__(self) -> None:
@@ -176,10 +179,17 @@ class CorridorPlanner:
         return self._current()
 
     def _centre(self) -> None:
-        """With lateral_source 'vision': the setpoint onto the centre line (its lateral part)."""
+        """With lateral_source 'vision': the setpoint onto the centre line (its lateral part). A measured
+        line is carried along the drift its last two poses showed (the odometry's drift moves it in the
+        odometry frame) to drift_lead vision updates after this one: the setpoint holds for a whole
+        update while the odometry keeps drifting."""
         if self.params.lateral_source == "vision" and self.centre_line is not None:
             lateral = self._lateral_axis()
-            self.setpoint -= float(lateral @ (self.setpoint - self.centre_line)) * lateral
+            centre = self.centre_line
+            if self.centre_measured:
+                ahead = self.counters.updates - self.centre_update + self.params.drift_lead
+                centre = centre + self.centre_drift * ahead * lateral
+            self.setpoint -= float(lateral @ (self.setpoint - centre)) * lateral
 
     def _update_heading(self, R_world_base, R_base_cam, R_cam_world_est) -> None:
         """R_world_corridor: eq. 4.1 from an accepted frame (kept through rejected ones), or the
@@ -223,7 +233,11 @@ class CorridorPlanner:
             if jump and self.outliers_in_row < OUTLIERS_TO_REANCHOR:
                 self.counters.corridor_outliers += 1
             else:
+                if self.centre_measured and not jump:
+                    moved = float(left @ (centre - self.centre_line))
+                    self.centre_drift = moved / (self.counters.updates - self.centre_update)
                 self.centre_line, self.centre_measured, self.outliers_in_row = centre, True, 0
+                self.centre_update = self.counters.updates
         if fix.end_m is not None:
             self.end_wall = camera + fix.end_m * forward
 
@@ -269,7 +283,7 @@ class CorridorPlanner:
         self.aligned = False
         self.end_wall = None
         self.centre_line = self.setpoint.copy()
-        self.centre_measured = False
+        self.centre_measured, self.centre_drift = False, 0.0
 
     def _current(self) -> Setpoint:
         return Setpoint(self.setpoint.copy(), self.yaw)

@@ -15,11 +15,11 @@ from setpoint_planner.planner import (
 R_BASE_CAM = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
 
 
-def params(turn="left", heading="vision", lateral="odometry", trigger="range"):
+def params(turn="left", heading="vision", lateral="odometry", trigger="range", drift_lead=0.0):
     return PlannerParams(step_m=1.0, altitude_m=1.5, turn_distance_m=2.5, stop_distance_m=2.5,
                          turn=turn, turn_offset_m=1.2, align_deg=15.0,
                          heading_source=heading, lateral_source=lateral, turn_trigger=trigger,
-                         centre_jump_m=0.5)
+                         centre_jump_m=0.5, drift_lead=drift_lead)
 
 
 def perfect_vision(R_world_base):
@@ -184,6 +184,23 @@ def test_the_held_turn_point_follows_the_first_corridors_pose_while_the_vehicle_
                                   fix(0.0, None, along=(0.0, 1.0, 0.0)))
     np.testing.assert_allclose(sp.position, [39.05, 0.10, 1.5], atol=1e-9)
     assert planner.counters.corridor_fixes == 3 and not planner.aligned
+
+
+def test_the_centre_line_is_carried_along_the_drift_of_the_last_two_poses():
+    """The odometry drifts 4 cm per update to the right: the vision's centre line moves 4 cm left
+    per update in the odometry frame. Once two poses measured it, the setpoint leads it by half an
+    update (drift_lead 0.5), and a missed pose carries it one more update."""
+    planner = CorridorPlanner(params(lateral="vision", drift_lead=0.5))
+    R = np.eye(3)
+    for k in range(3):
+        sp = planner.advance_setpoint(np.array([float(k), 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0,
+                                      fix(-0.04 * k))
+    assert planner.centre_drift == pytest.approx(0.04)
+    assert sp.position[1] == pytest.approx(0.08 + 0.5 * 0.04, abs=1e-9)
+    sp = planner.advance_setpoint(np.array([3.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, None)
+    assert sp.position[1] == pytest.approx(0.08 + 1.5 * 0.04, abs=1e-9)
+    sp = planner.advance_setpoint(np.array([4.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, fix(-0.16))
+    assert planner.centre_drift == pytest.approx(0.04) and sp.position[1] == pytest.approx(0.18, abs=1e-9)
 
 
 def test_odometry_heading_ignores_the_vision():
