@@ -60,11 +60,32 @@ def test_three_orthogonal_directions() -> None:
     assert D is not None
     errors = sorted(min(angle_deg(D[:, i], R[:, j]) for j in range(3)) for i in range(3))
     assert errors[-1] < 1.0
-    R_est, labels = refine_rotation(normals, order_rotation(D, R), 0.02)
+    R_est, labels, _ = refine_rotation(normals, np.ones(len(normals)), order_rotation(D, R), 0.02)
     assert rotation_angle_deg(R_est, R) < 0.1
     # a plane containing two axes (normal near the third) may take either label
     assert (labels[:73] == np.repeat([0, 1, 2], [40, 25, 8])).sum() >= 71
     assert (labels[73:] >= 0).sum() <= 3  # random normals within 0.02 of an axis by chance
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_weighted_refit_trusts_long_lines_and_discounts_a_heavy_outlier(seed: int) -> None:
+    """Per axis 10 long lines (weight 50, 0.02 deg noise) and 30 short ones (weight 1, 0.5 deg), plus
+    the heaviest plane (weight 200) 0.8 deg off world x, inside the 0.02 threshold."""
+    rng = np.random.default_rng(seed)
+    R = Rotation.random(random_state=seed + 10).as_matrix()
+    parts, weights = [], []
+    for j in range(3):
+        parts += [normals_of(R[:, j], 10, 0.02, rng), normals_of(R[:, j], 30, 0.5, rng)]
+        weights += [np.full(10, 50.0), np.ones(30)]
+    off = normals_of(R[:, 0], 1, 0.0, rng) + np.radians(0.8) * R[:, 0]
+    normals = np.vstack(parts + [off / np.linalg.norm(off)])
+    weights = np.concatenate(weights + [[200.0]])
+    start = Rotation.from_rotvec(np.radians([0.5, -0.4, 0.3])).as_matrix() @ R
+    plain, _, _ = refine_rotation(normals, np.ones(len(normals)), start, 0.02)
+    weighted, labels, used = refine_rotation(normals, weights, start, 0.02)
+    assert labels[-1] >= 0 and used[-1] < 20.0  # labelled, but its Cauchy weight is cut by 10x or more
+    assert rotation_angle_deg(weighted, R) < 0.04
+    assert rotation_angle_deg(weighted, R) < 0.5 * rotation_angle_deg(plain, R)
 
 
 def great_circle_edges(normals: list[np.ndarray], per_circle: int, noise_deg: float, rng) -> EdgePixels:

@@ -24,9 +24,11 @@ def family(direction_world: np.ndarray, count: int, rng: np.random.Generator, no
 
 
 def evidence(normals: np.ndarray) -> VpResult:
-    """line_planes' output for these normals, from a 640x480 image (0.386 deg per pixel)."""
+    """line_planes' output for these normals, from a 640x480 image (0.386 deg per pixel), every
+    plane of 40 pixels over 15 deg (equal weights)."""
     return VpResult(accepted=False, reason="planes", planes=len(normals), plane_normals=normals,
-                    plane_labels=np.full(len(normals), -1, np.int64), pixel_deg=0.386)
+                    plane_labels=np.full(len(normals), -1, np.int64), plane_support=np.full(len(normals), 40),
+                    plane_length_deg=np.full(len(normals), 15.0), pixel_deg=0.386)
 
 
 def distractor_scene(rng: np.random.Generator, yaw_deg: float = 35.0) -> np.ndarray:
@@ -112,4 +114,4 @@ def test_gate_distance_and_degenerate_refit() -> None:
     R = Rotation.from_euler("x", 6.0, degrees=True).as_matrix() @ R_TRUE
     assert mahalanobis2(R, R_TRUE, isotropic(2.0)) == pytest.approx(9.0, rel=1e-6)
     normals = family(np.eye(3)[2], 20, np.random.default_rng(0))
-    assert refit_covariance(normals, np.full(20, 2), R_TRUE, 0.2) is None     # one family: singular
+    assert refit_covariance(normals, np.ones(20), np.full(20, 2), R_TRUE, 0.2) is None  # one family: singular

@@ -60,7 +60,8 @@ class VpResult:
     planes_per_direction: tuple[int, int, int] = (0, 0, 0)  # world x, y, z
     plane_normals: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     plane_labels: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # 0/1/2 world axis, -1
-    plane_support: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    plane_support: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # (N,) inlier pixels
+    plane_length_deg: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (N,) angular length of the arc
     edge_pixels: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.int32))  # (N, 2) u, v
     edge_plane: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # (N,) plane or -1
     fit_rms_deg: float = math.nan
@@ -126,6 +127,7 @@ def line_planes(image: np.ndarray, model: FisheyeModel, params: VpParams, rng: n
         plane_normals=normals,
         plane_labels=np.full(len(normals), -1, np.int64),
         plane_support=planes.support,
+        plane_length_deg=planes.length_deg,
         edge_pixels=edges.pixels,
         edge_plane=planes.point_plane,
         pixel_deg=math.degrees(1.0 / model.f),
@@ -157,9 +159,10 @@ def attitude_from_planes(
     R = _directions(normals, R_cam_world_prior, cov_prior + isotropic(floor_deg), params, rng)
     if R is None:
         return done("no_directions")
-    R, _ = refine_rotation(normals, R, params.vp_threshold, iterations=2)
-    R, labels = refine_rotation(normals, R, params.refine_threshold)
-    found = _fit_figures(normals, labels, R, R_cam_world_prior, cov_prior, params, floor_deg)
+    R, _, _ = refine_rotation(normals, np.ones(len(normals)), R, params.vp_threshold, iterations=2)
+    weights = refit_weights(evidence.plane_support, evidence.plane_length_deg)
+    R, labels, weights = refine_rotation(normals, weights, R, params.refine_threshold)
+    found = _fit_figures(normals, weights, labels, R, R_cam_world_prior, cov_prior, params, floor_deg)
     if sorted(found["planes_per_direction"])[1] < params.min_planes_per_direction:
         return done("weak_directions", **found)
     if found["orthogonality_deg"] > params.max_orthogonality_error_deg:
@@ -169,6 +172,17 @@ def attitude_from_planes(
     if not found["jump_chi2"] <= params.gate_chi2:
         return done("jump", **found)
     return done("accepted", **found)
+
+
+def refit_weights(support: np.ndarray, length_deg: np.ndarray) -> np.ndarray:
+    """Weights of the planes in the joint refit: support (pixels) times arc length (rad).
+
+    A plane fitted to N pixels along an arc of length L has an offset error of variance
+    ~ sigma^2 / N and a tilt about the arc's middle of variance ~ 12 sigma^2 / (N L^2); which of
+    the two reaches n . v depends on where v lies on the circle. The seed's refit (§3.2 step 7)
+    weighs every plane alike; of N, N L and N L^2, N L gave the lowest median and p99 error on the
+    stress renders (0.10 / 0.07 / 0.07 deg median, 0.28 / 0.24 / 0.37 deg p99, against 0.15 / 0.42)."""
+    return support * np.radians(length_deg)
 
 
 def _directions(
@@ -190,13 +204,13 @@ def _directions(
 
 
 def _fit_figures(
-    normals: np.ndarray, labels: np.ndarray, R: np.ndarray, R_prior: np.ndarray, cov_prior: np.ndarray,
-    params: VpParams, floor_deg: float,
+    normals: np.ndarray, weights: np.ndarray, labels: np.ndarray, R: np.ndarray, R_prior: np.ndarray,
+    cov_prior: np.ndarray, params: VpParams, floor_deg: float,
 ) -> dict:
     """The refit's labels, support, residual, orthogonality, covariance and jump, as VpResult fields."""
     used = labels >= 0
     residual = np.einsum("ij,ij->i", normals[used], R[:, labels[used]].T)
-    cov_cam = refit_covariance(normals, labels, R, floor_deg)
+    cov_cam = refit_covariance(normals, weights, labels, R, floor_deg)
     cov_jump = cov_prior + (isotropic(floor_deg) if cov_cam is None else camera_to_world(cov_cam, R))
     return dict(
         R_cam_world=R,

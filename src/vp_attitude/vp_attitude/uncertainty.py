@@ -36,22 +36,22 @@ def odom_attitude_covariance(pose_covariance: Sequence[float]) -> np.ndarray | N
 
 
 def refit_covariance(
-    normals: np.ndarray, labels: np.ndarray, R_cam_world: np.ndarray, floor_deg: float
+    normals: np.ndarray, weights: np.ndarray, labels: np.ndarray, R_cam_world: np.ndarray, floor_deg: float
 ) -> np.ndarray | None:
-    """Covariance of the joint refit (vanishing.refine_rotation) about the camera's axes, rad^2.
+    """Covariance of the joint weighted refit (vanishing.refine_rotation) about the camera's axes, rad^2.
 
-    Gauss-Newton at the optimum: s^2 (J^T J)^-1 with J_i = r_label(i) x n_i and s^2 the residual
-    variance over the n labelled planes (n - 3 degrees of freedom), plus floor^2 I. Left
-    perturbation R_cam_world <- exp([d]x) R_cam_world, the convention of a pose's covariance in
-    its header frame (fisheye_optical_frame). None with fewer than 4 labelled planes or on a
-    singular geometry (all planes of one direction).
+    Gauss-Newton at the optimum with weights known up to scale: s^2 (J^T W J)^-1 with
+    J_i = r_label(i) x n_i and s^2 = sum w_i r_i^2 / (n - 3) over the n labelled planes, plus
+    floor^2 I. Left perturbation R_cam_world <- exp([d]x) R_cam_world, the convention of a pose's
+    covariance in its header frame (fisheye_optical_frame). None with fewer than 4 labelled planes
+    or on a singular geometry (all planes of one direction).
     """
-    system = normal_equations(normals, labels, R_cam_world) if (labels >= 0).sum() >= 4 else None
+    system = normal_equations(normals, weights, labels, R_cam_world) if (labels >= 0).sum() >= 4 else None
     if system is None:
         return None
-    r, _, JtJ = system
-    s2 = float(r @ r) / (len(r) - 3)
-    return s2 * np.linalg.inv(JtJ) + isotropic(floor_deg)
+    r, _, JtWJ = system
+    s2 = float(weights[labels >= 0] @ (r * r)) / (len(r) - 3)
+    return s2 * np.linalg.inv(JtWJ) + isotropic(floor_deg)
 
 
 def camera_to_world(cov_cam: np.ndarray, R_cam_world: np.ndarray) -> np.ndarray:

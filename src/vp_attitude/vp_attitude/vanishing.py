@@ -122,43 +122,64 @@ def label_planes(normals: np.ndarray, R: np.ndarray, threshold: float) -> np.nda
     return label
 
 
-def refine_rotation(
-    normals: np.ndarray, R: np.ndarray, threshold: float, iterations: int = 4
-) -> tuple[np.ndarray, np.ndarray]:
-    """Joint least squares: min sum (n_i . R e_label(i))^2 over R in SO(3) (Gauss-Newton).
+CAUCHY_C = 2.385
+"""Scale of the Cauchy weights in refine_rotation (95 % efficiency on Gaussian residuals)."""
 
-    Returns the refined R and the labels of its inliers. Left perturbation
-    R <- exp([d]x) R: the residual changes by d . (r_j x n_i).
+
+def refine_rotation(
+    normals: np.ndarray, weights: np.ndarray, R: np.ndarray, threshold: float, iterations: int = 4
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Joint robust least squares: min sum w_i rho(n_i . R e_label(i)) over R in SO(3), by Gauss-Newton
+    iteratively reweighted (each step weighs plane i by cauchy_weights).
+
+    Returns the refined R, the labels of its inliers and the weights of the last step. Left
+    perturbation R <- exp([d]x) R: the residual changes by d . (r_j x n_i).
     """
     labels = label_planes(normals, R, threshold)
+    used = weights
     for _ in range(iterations):
-        system = normal_equations(normals, labels, R)
+        used = cauchy_weights(normals, weights, labels, R)
+        system = normal_equations(normals, used, labels, R)
         if system is None:
             break
-        r, J, JtJ = system
-        d = -np.linalg.solve(JtJ, J.T @ r)
+        r, J, JtWJ = system
+        d = -np.linalg.solve(JtWJ, J.T @ (used[labels >= 0] * r))
         R = _exp(d) @ R
         labels = label_planes(normals, R, threshold)
-    return R, labels
+    return R, labels, used
+
+
+def cauchy_weights(normals: np.ndarray, weights: np.ndarray, labels: np.ndarray, R: np.ndarray) -> np.ndarray:
+    """w_i / (1 + z_i^2 / CAUCHY_C^2), z_i^2 = w_i r_i^2 / s^2: plane i's residual r_i = n_i . r_label(i)
+    against the scale its weight implies (s^2 = sum w r^2 / n over the labelled planes). A plane far
+    off for its weight (a long distractor line within the threshold of an axis) loses its pull."""
+    use = labels >= 0
+    r = np.einsum("ij,ji->i", normals[use], R[:, labels[use]])
+    w = weights[use]
+    s2 = float(w @ (r * r)) / max(1, len(r))
+    out = np.zeros_like(weights, dtype=float)
+    out[use] = w / (1.0 + w * r * r / (CAUCHY_C**2 * s2)) if s2 > 0.0 else w
+    return out
 
 
 def normal_equations(
-    normals: np.ndarray, labels: np.ndarray, R: np.ndarray
+    normals: np.ndarray, weights: np.ndarray, labels: np.ndarray, R: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     """Residuals r_i = n_i . r_label(i) of the labelled normals, their Jacobian J_i = r_label(i) x n_i
-    for R <- exp([d]x) R, and J^T J; None with fewer than 3 labelled normals or a near-singular J^T J
-    (smallest eigenvalue below 1e-8 of the largest, as triads.refine_all)."""
+    for R <- exp([d]x) R, and J^T W J (W = diag of their weights); None with fewer than 3 labelled
+    normals or a near-singular J^T W J (smallest eigenvalue below 1e-8 of the largest, as
+    triads.refine_all)."""
     use = labels >= 0
     if use.sum() < 3:
         return None
     n = normals[use]
     c = R[:, labels[use]].T
     J = cross(c, n)
-    JtJ = J.T @ J
-    eig = np.linalg.eigvalsh(JtJ)
+    JtWJ = (J * weights[use][:, None]).T @ J
+    eig = np.linalg.eigvalsh(JtWJ)
     if not eig[0] > 1e-8 * eig[2]:
         return None
-    return np.einsum("ij,ij->i", n, c), J, JtJ
+    return np.einsum("ij,ij->i", n, c), J, JtWJ
 
 
 def _exp(w: np.ndarray) -> np.ndarray:
