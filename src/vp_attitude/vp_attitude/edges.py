@@ -26,8 +26,8 @@ class EdgePixels:
     """Edge pixels sorted by component (index arrays share one order)."""
 
     pixels: np.ndarray        # (N, 2) int32 u, v
-    rays: np.ndarray          # (N, 3) unit rays, camera frame
-    pixel_normals: np.ndarray # (N, 3) unit normal of the local great circle (from the gradient)
+    rays: np.ndarray          # (N, 3) float32 unit rays, camera frame (the ray table's precision)
+    pixel_normals: np.ndarray # (N, 3) float32 unit normal of the local great circle (from the gradient)
     component: np.ndarray     # (N,) component id 0..C-1, non-decreasing
     starts: np.ndarray        # (C + 1,) first index of each component, then N
 
@@ -57,12 +57,14 @@ def _box_pixels(model: FisheyeModel) -> np.ndarray:
 
 @lru_cache(maxsize=8)
 def _ray_table(model: FisheyeModel) -> np.ndarray:
-    """(h * w, 3, 3) float32 over circle_box: the unit ray of every pixel centre, and its
-    derivatives along u and along v (central differences over half a pixel)."""
+    """(h * w, 3, 3) float32 over circle_box: the unit ray of every pixel centre, and its cross
+    products with the ray's derivatives along u and along v (central differences over half a pixel),
+    the two terms of _gradient_normals."""
     pixels = _box_pixels(model)
-    table = [model.lift(pixels)]
+    rays = model.lift(pixels)
+    table = [rays]
     for step in ([0.5, 0.0], [0.0, 0.5]):
-        table.append(model.lift(pixels + step) - model.lift(pixels - step))
+        table.append(cross(rays, model.lift(pixels + step) - model.lift(pixels - step)))
     return np.stack(table, axis=1).astype(np.float32)
 
 
@@ -133,11 +135,10 @@ def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> Edg
     starts = np.concatenate([[0], np.cumsum(area.compress(keep))]).astype(np.int64)
 
     table = _ray_table(model).take(flat, axis=0)
-    rays = table[:, 0].astype(np.float64)
     return EdgePixels(
         pixels=uv.take(pick, axis=0) + np.array([cols.start, rows.start], np.int32),
-        rays=rays,
-        pixel_normals=_gradient_normals(gx, gy, rays, table[:, 1], table[:, 2]),
+        rays=np.ascontiguousarray(table[:, 0]),
+        pixel_normals=_gradient_normals(gx, gy, table[:, 1], table[:, 2]),
         component=component.astype(np.int64),
         starts=starts,
     )
@@ -161,13 +162,12 @@ def _junctions(uv: np.ndarray, gx: np.ndarray, gy: np.ndarray, shape: tuple[int,
     index[base] = np.arange(n, dtype=np.int32)
     limit = np.float32(np.cos(np.radians(2.0 * angle_deg)))
     junction = norm2 == 0.0
-    for offset in (1, stride - 1, stride, stride + 1):
-        nb = index.take(base + offset)
-        i = np.flatnonzero(nb >= 0)
-        j = nb.take(i)
-        bad = c2.take(i) * c2.take(j) + s2.take(i) * s2.take(j) < limit
-        junction[i.compress(bad)] = True
-        junction[j.compress(bad)] = True
+    nb = index.take(base[:, None] + np.array([1, stride - 1, stride, stride + 1]))
+    pair = np.flatnonzero(nb >= 0)
+    i, j = pair // 4, nb.reshape(-1).take(pair)
+    bad = c2.take(i) * c2.take(j) + s2.take(i) * s2.take(j) < limit
+    junction[i.compress(bad)] = True
+    junction[j.compress(bad)] = True
     return junction
 
 
@@ -185,11 +185,8 @@ def norm(a: np.ndarray) -> np.ndarray:
     return np.sqrt(a[..., 0] * a[..., 0] + a[..., 1] * a[..., 1] + a[..., 2] * a[..., 2])
 
 
-def _gradient_normals(
-    gx: np.ndarray, gy: np.ndarray, rays: np.ndarray, d_du: np.ndarray, d_dv: np.ndarray
-) -> np.ndarray:
+def _gradient_normals(gx: np.ndarray, gy: np.ndarray, x_du: np.ndarray, x_dv: np.ndarray) -> np.ndarray:
     """Normal of the great circle through each ray along the edge's image tangent (-gy, gx)
-    (Sobel gradient): ray x (d ray / d tangent)."""
-    ahead = d_du * (-gy)[:, None] + d_dv * gx[:, None]
-    n = cross(rays, ahead.astype(np.float64))
+    (Sobel gradient): ray x (d ray / d tangent) = -gy (ray x d ray/du) + gx (ray x d ray/dv)."""
+    n = x_du * (-gy)[:, None] + x_dv * gx[:, None]
     return n / np.maximum(norm(n), 1e-12)[:, None]

@@ -95,8 +95,8 @@ def extract_planes(edges: EdgePixels, params: VpParams, rng: np.random.Generator
         if cand.size == 0:
             break
         hyp, found = _hypothesise(edges, act, counts, cand, params, tol, rng)
-        idx, key, inl, hyp = _refit(edges, act, cand, hyp, tol)
-        accept, sup, arc = _accept(edges.rays.take(idx, axis=0), key, inl, found, len(cand), params, tol)
+        idx, r_i, key, inl, hyp = _refit(edges, act, cand, hyp, tol)
+        accept, sup, arc = _accept(r_i, key, inl, found, len(cand), params, tol)
         plane_id = np.full(len(cand), -1, dtype=np.int64)
         plane_id[accept] = len(support) + np.arange(int(accept.sum()))
         take = inl & accept.take(key)
@@ -131,48 +131,71 @@ def _hypothesise(
     for end in (0, 1):
         valid &= np.abs(np.einsum("kmj,kmj->km", pnorm.take(pairs[..., end], axis=0), h)) > tol.cos_grad
     sample = act.take(f_c[:, None] + (rng.random((k_all, n_score)) * n_c[:, None]).astype(np.int64))
-    h32 = h.astype(np.float32)  # scored in single precision, in one (K, hyp, score) buffer reused in place
-    dots = h32 @ rays.take(sample, axis=0).astype(np.float32).transpose(0, 2, 1)
+    dots = h @ rays.take(sample, axis=0).transpose(0, 2, 1)  # one (K, hyp, score) buffer reused in place
     hit = np.abs(dots, out=dots) < tol.sin_tol
-    np.matmul(h32, pnorm.take(sample, axis=0).astype(np.float32).transpose(0, 2, 1), out=dots)
+    np.matmul(h, pnorm.take(sample, axis=0).transpose(0, 2, 1), out=dots)
     hit &= np.abs(dots, out=dots) > tol.cos_grad
     score = np.where(valid, hit.view(np.uint8).sum(axis=-1, dtype=np.int32), -1)
     best = np.argmax(score, axis=1)
-    return h[np.arange(k_all), best], score[np.arange(k_all), best] > 0
+    return h[np.arange(k_all), best].astype(np.float64), score[np.arange(k_all), best] > 0
 
 
 def _refit(
     edges: EdgePixels, act: np.ndarray, cand: np.ndarray, hyp: np.ndarray, tol: _Tolerances
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Two SVD refits of each hypothesis on its inliers among its component's free pixels (the
-    second only where the first moved the inliers: the same inliers give the same refit).
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Two least-squares refits of each hypothesis on its inliers among its component's free pixels
+    (the second only where the first moved the inliers: the same inliers give the same refit).
 
-    Returns (pixel indices near a hypothesis, their hypothesis, inlier mask, refitted normals)."""
-    comp_a = edges.component.take(act)
+    Returns (pixel indices near a hypothesis, their rays, their hypothesis, inlier mask, refitted
+    normals)."""
     k_all = len(cand)
     slot = np.full(len(edges.starts) - 1, -1, dtype=np.int64)
     slot[cand] = np.arange(k_all)
-    key = slot.take(comp_a)
+    key = slot.take(edges.component.take(act))
     on = key >= 0
     idx, key = act.compress(on), key.compress(on)
-    near = _inliers(
-        edges.rays.take(idx, axis=0), edges.pixel_normals.take(idx, axis=0), hyp.take(key, axis=0),
-        3.0 * tol.sin_tol, tol.cos_grad,
-    )
-    idx, key = idx.compress(near), key.compress(near)
     r_i, g_i = edges.rays.take(idx, axis=0), edges.pixel_normals.take(idx, axis=0)
-    inl = _inliers(r_i, g_i, hyp.take(key, axis=0), tol.sin_tol, tol.cos_grad)
+    h_i = hyp.astype(r_i.dtype).take(key, axis=0)
+    dist = np.abs(np.einsum("ij,ij->i", r_i, h_i))
+    near = (dist < 3.0 * tol.sin_tol) & (np.abs(np.einsum("ij,ij->i", g_i, h_i)) > tol.cos_grad)
+    idx, key, inl = idx.compress(near), key.compress(near), dist.compress(near) < tol.sin_tol
+    r_i, g_i = r_i.compress(near, axis=0), g_i.compress(near, axis=0)
     redo, hyp = np.ones(k_all, dtype=bool), hyp.copy()
     for _refit_round in range(2):
         use = inl & redo.take(key)
-        r_in, k_in = r_i.compress(use, axis=0), key.compress(use)
-        outer = np.einsum("ni,nj->nij", r_in, r_in).reshape(-1, 9)
-        scatter = _segment_sum(outer, k_in, k_all).reshape(k_all, 3, 3)
+        r_in, k_in = r_i.compress(use, axis=0).astype(np.float64), key.compress(use)
+        moments = _segment_sum(r_in[:, _UPPER_I] * r_in[:, _UPPER_J], k_in, k_all)
         redo &= np.bincount(k_in, minlength=k_all) >= 2
-        hyp[redo] = smallest_eigvec(scatter[redo])
-        was, inl = inl, _inliers(r_i, g_i, hyp.take(key, axis=0), tol.sin_tol, tol.cos_grad)
+        hyp[redo] = _null_vector(moments[redo], hyp[redo])
+        was, inl = inl, _inliers(r_i, g_i, hyp.astype(r_i.dtype).take(key, axis=0), tol.sin_tol, tol.cos_grad)
         redo = np.bincount(key.compress(was != inl), minlength=k_all) > 0  # same inliers: same refit
-    return idx, key, inl, hyp
+    return idx, r_i, key, inl, hyp
+
+
+_UPPER_I, _UPPER_J = np.array([0, 0, 0, 1, 1, 2]), np.array([0, 1, 2, 1, 2, 2])
+"""Row and column of the 6 distinct entries of a symmetric 3x3 matrix."""
+
+NULL_VECTOR_STEPS = 3
+"""Power steps of _null_vector: each shrinks the error by the ratio of the two smallest eigenvalues
+(inlier scatter across the circle over its spread along the arc: below 1/8 for 20 pixels in the
+inlier band, 1/100 and less for most planes)."""
+
+
+def _null_vector(moments: np.ndarray, guess: np.ndarray) -> np.ndarray:
+    """Unit eigenvector of the smallest eigenvalue of each scatter matrix given by its 6 distinct
+    entries (K, 6) (xx, xy, xz, yy, yz, zz), by power iteration on its adjugate from `guess` (K, 3).
+
+    adj(S) = sum_i (prod_{j != i} lambda_j) v_i v_i^T has S's eigenvectors with the smallest
+    eigenvalue's the largest; the same least-squares plane as an SVD (seed §3.1), without a LAPACK
+    call per plane."""
+    a, b, c, d, e, f = moments.T
+    adj = np.stack([d * f - e * e, c * e - b * f, b * e - c * d, a * f - c * c, b * c - a * e, a * d - b * b], axis=1)
+    A = adj[:, [0, 1, 2, 1, 3, 4, 2, 4, 5]].reshape(-1, 3, 3)
+    x = guess
+    for _ in range(NULL_VECTOR_STEPS):
+        x = np.einsum("kij,kj->ki", A, x)
+        x = x / np.maximum(norm(x), 1e-300)[:, None]
+    return x
 
 
 def _accept(

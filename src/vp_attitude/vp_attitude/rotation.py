@@ -22,24 +22,24 @@ _SIGNED_PERMUTATIONS: np.ndarray = np.array(
 
 
 def project_to_so3(M: np.ndarray) -> np.ndarray:
-    """Nearest rotation (Frobenius) to M."""
+    """Nearest rotation (Frobenius) to M, (3, 3) or a stack (..., 3, 3)."""
     U, _, Vt = np.linalg.svd(M)
-    D = np.diag([1.0, 1.0, np.sign(np.linalg.det(U @ Vt))])
-    return U @ D @ Vt
+    U[..., :, 2] *= np.sign(np.linalg.det(U @ Vt))[..., None]
+    return U @ Vt
 
 
 def order_rotation(directions: np.ndarray, R_prior: np.ndarray) -> np.ndarray:
-    """Columns of `directions` (camera frame) signed and ordered as the world axes of R_prior.
+    """Columns of `directions` (camera frame; (3, 3) or a stack (..., 3, 3)) signed and ordered as the
+    world axes of R_prior.
 
     Picks the right-handed signed permutation P maximising trace(P^T D^T R_prior), i.e.
     the labelling closest to the prior, and returns the nearest rotation to D P.
     """
     D = np.array(directions, dtype=float)
-    if np.linalg.det(D) < 0.0:
-        D[:, 2] = -D[:, 2]
-    candidates = D @ _SIGNED_PERMUTATIONS
-    score = np.einsum("kij,ij->k", candidates, R_prior)
-    return project_to_so3(candidates[int(np.argmax(score))])
+    D[..., :, 2] *= np.where(np.linalg.det(D) < 0.0, -1.0, 1.0)[..., None]
+    candidates = D[..., None, :, :] @ _SIGNED_PERMUTATIONS
+    best = np.einsum("...kij,ij->...k", candidates, R_prior).argmax(axis=-1)
+    return project_to_so3(np.take_along_axis(candidates, best[..., None, None, None], axis=-3)[..., 0, :, :])
 
 
 def rotation_angle_deg(R_a: np.ndarray, R_b: np.ndarray) -> float:

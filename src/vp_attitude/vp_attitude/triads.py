@@ -81,12 +81,13 @@ def best_triad(
     """R_cam_world of the best triad inside the gate (labelled after the prior), or None.
     `cov_gate`: the prior's covariance plus the estimate's (world axes, rad^2)."""
     candidates = candidate_directions(normals, params, rng)
-    seeds = [order_rotation(s, R_prior) for s in triad_seeds(normals, candidates, params, rng)] + [R_prior]
-    R = refine_all(normals, _distinct(np.stack(seeds)), params.vp_threshold, 1)
+    triads = triad_seeds(normals, candidates, params, rng)
+    seeds = np.concatenate([order_rotation(np.stack(triads), R_prior), R_prior[None]]) if triads else R_prior[None]
+    R = refine_all(normals, _distinct(seeds), params.vp_threshold, 1)
     R = refine_all(normals, R, params.refine_threshold, 1)
     d = np.abs(normals @ R)
-    inlier = d.min(axis=2) < params.refine_threshold
-    support = np.stack([((d.argmin(axis=2) == j) & inlier).sum(axis=1) for j in range(3)], axis=1)
+    label = np.where(d.min(axis=2) < params.refine_threshold, d.argmin(axis=2), 3)
+    support = (label[..., None] == np.arange(3)).sum(axis=1)
     e = Rotation.from_matrix(R_prior.T @ R).as_rotvec()
     inside = np.einsum("si,si->s", e, np.linalg.solve(cov_gate, e.T).T) <= params.gate_chi2
     score = np.log1p(support).sum(axis=1)
