@@ -19,11 +19,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from .edges import cross
 from .params import VpParams
-from .rotation import order_rotation
+from .rotation import exp_map, log_map, order_rotation
 from .vanishing import dominant_direction, orthogonal_direction
 
 
@@ -88,7 +87,7 @@ def best_triad(
     d = np.abs(normals @ R)
     label = np.where(d.min(axis=2) < params.refine_threshold, d.argmin(axis=2), 3)
     support = (label[..., None] == np.arange(3)).sum(axis=1)
-    e = Rotation.from_matrix(R_prior.T @ R).as_rotvec()
+    e = log_map(R_prior.T @ R)
     inside = np.einsum("si,si->s", e, np.linalg.solve(cov_gate, e.T).T) <= params.gate_chi2
     score = np.log1p(support).sum(axis=1)
     best = int(np.lexsort((score, inside))[-1])
@@ -119,7 +118,7 @@ def refine_all(normals: np.ndarray, R: np.ndarray, threshold: float, iterations:
         ok = (used.sum(axis=1) >= 3) & (eig[:, 0] > 1e-8 * eig[:, 2])
         step = np.zeros((len(R), 3))
         if ok.any():
-            g = (J[ok] * (r[ok] * used[ok])[..., None]).sum(axis=1)
+            g = np.einsum("sni,sn->si", J[ok], r[ok] * used[ok])
             step[ok] = -np.linalg.solve(JtJ[ok], g[..., None])[..., 0]
-        R = Rotation.from_rotvec(step).as_matrix() @ R
+        R = exp_map(step) @ R
     return R

@@ -13,6 +13,7 @@ import numpy as np
 
 from .edges import cross, norm
 from .great_circles import smallest_eigvec
+from .rotation import exp_map
 
 
 def ransac_iterations(confidence: float, inlier_ratio: float, sample_size: int = 2) -> int:
@@ -76,8 +77,8 @@ def _most_voted(normals: np.ndarray, v: np.ndarray, threshold: float, min_separa
     if not ok.any():
         return None
     v = v.compress(ok, axis=0) / v_norm.compress(ok)[:, None]
-    dots = normals @ v.T
-    votes = np.count_nonzero(np.abs(dots, out=dots) < threshold, axis=0)
+    dots = v.astype(np.float32) @ normals.astype(np.float32).T  # votes at ~0.1 need no double precision
+    votes = (np.abs(dots, out=dots) < threshold).view(np.uint8).sum(axis=1, dtype=np.int32)
     return v[np.argmax(votes)]
 
 
@@ -144,7 +145,7 @@ def refine_rotation(
             break
         r, J, JtWJ = system
         d = -np.linalg.solve(JtWJ, J.T @ (used[labels >= 0] * r))
-        R = _exp(d) @ R
+        R = exp_map(d) @ R
         labels = label_planes(normals, R, threshold)
     return R, labels, used
 
@@ -180,13 +181,3 @@ def normal_equations(
     if not eig[0] > 1e-8 * eig[2]:
         return None
     return np.einsum("ij,ij->i", n, c), J, JtWJ
-
-
-def _exp(w: np.ndarray) -> np.ndarray:
-    """Rodrigues' formula."""
-    theta = float(np.linalg.norm(w))
-    K = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
-    if theta < 1e-12:
-        return np.eye(3) + K
-    K /= theta
-    return np.eye(3) + math.sin(theta) * K + (1.0 - math.cos(theta)) * K @ K
