@@ -138,7 +138,7 @@ def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> Edg
     return EdgePixels(
         pixels=uv.take(pick, axis=0) + np.array([cols.start, rows.start], np.int32),
         rays=np.ascontiguousarray(table[:, 0]),
-        pixel_normals=_gradient_normals(gx, gy, table[:, 1], table[:, 2]),
+        pixel_normals=_gradient_normals(gx, gy, table[:, 1:]),
         component=component.astype(np.int64),
         starts=starts,
     )
@@ -162,12 +162,13 @@ def _junctions(uv: np.ndarray, gx: np.ndarray, gy: np.ndarray, shape: tuple[int,
     index[base] = np.arange(n, dtype=np.int32)
     limit = np.float32(np.cos(np.radians(2.0 * angle_deg)))
     junction = norm2 == 0.0
-    nb = index.take(base[:, None] + np.array([1, stride - 1, stride, stride + 1]))
-    pair = np.flatnonzero(nb >= 0)
-    i, j = pair // 4, nb.reshape(-1).take(pair)
-    bad = c2.take(i) * c2.take(j) + s2.take(i) * s2.take(j) < limit
-    junction[i.compress(bad)] = True
-    junction[j.compress(bad)] = True
+    for offset in (1, stride - 1, stride, stride + 1):
+        nb = index.take(base + offset)
+        i = np.flatnonzero(nb >= 0)
+        j = nb.take(i)
+        bad = c2.take(i) * c2.take(j) + s2.take(i) * s2.take(j) < limit
+        junction[i.compress(bad)] = True
+        junction[j.compress(bad)] = True
     return junction
 
 
@@ -185,8 +186,9 @@ def norm(a: np.ndarray) -> np.ndarray:
     return np.sqrt(a[..., 0] * a[..., 0] + a[..., 1] * a[..., 1] + a[..., 2] * a[..., 2])
 
 
-def _gradient_normals(gx: np.ndarray, gy: np.ndarray, x_du: np.ndarray, x_dv: np.ndarray) -> np.ndarray:
+def _gradient_normals(gx: np.ndarray, gy: np.ndarray, x_d: np.ndarray) -> np.ndarray:
     """Normal of the great circle through each ray along the edge's image tangent (-gy, gx)
-    (Sobel gradient): ray x (d ray / d tangent) = -gy (ray x d ray/du) + gx (ray x d ray/dv)."""
-    n = x_du * (-gy)[:, None] + x_dv * gx[:, None]
+    (Sobel gradient): ray x (d ray / d tangent) = -gy (ray x d ray/du) + gx (ray x d ray/dv),
+    x_d (N, 2, 3) the two cross products."""
+    n = np.einsum("nkj,nk->nj", x_d, np.stack([-gy, gx], axis=1))
     return n / np.maximum(norm(n), 1e-12)[:, None]

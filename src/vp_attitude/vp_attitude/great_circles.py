@@ -135,7 +135,7 @@ def _hypothesise(
     hit = np.abs(dots, out=dots) < tol.sin_tol
     np.matmul(h, pnorm.take(sample, axis=0).transpose(0, 2, 1), out=dots)
     hit &= np.abs(dots, out=dots) > tol.cos_grad
-    score = np.where(valid, hit.view(np.uint8).sum(axis=-1, dtype=np.int32), -1)
+    score = np.where(valid, hit.astype(np.float32) @ np.ones(n_score, np.float32), -1.0)  # counts, by BLAS
     best = np.argmax(score, axis=1)
     return h[np.arange(k_all), best].astype(np.float64), score[np.arange(k_all), best] > 0
 
@@ -207,6 +207,6 @@ def _accept(
     sup = np.bincount(k_in, minlength=k_all)
     mean = _segment_sum(r_in, k_in, k_all)
     mean /= np.maximum(norm(mean), 1e-12)[:, None]
-    cos_min = _segment_min(np.einsum("ij,ij->i", r_in, mean.take(k_in, axis=0)), k_in, k_all)
+    cos_min = _segment_min(np.einsum("ij,ij->i", r_in, mean.astype(r_in.dtype).take(k_in, axis=0)), k_in, k_all)
     arc = 2.0 * np.arccos(np.clip(cos_min, -1.0, 1.0))
     return found & (sup >= params.min_plane_pixels) & (arc >= tol.min_len), sup, arc
