@@ -133,34 +133,32 @@ def refine_rotation(
     """Joint robust least squares: min sum w_i rho(n_i . R e_label(i)) over R in SO(3), by Gauss-Newton
     iteratively reweighted (each step weighs plane i by cauchy_weights).
 
-    Returns the refined R, the labels of its inliers and the weights of the last step. Left
-    perturbation R <- exp([d]x) R: the residual changes by d . (r_j x n_i).
+    Returns the refined R, the labels of its inliers and the weights of the last step (0 for the
+    unlabelled). Left perturbation R <- exp([d]x) R: the residual changes by d . (r_j x n_i).
     """
     labels = label_planes(normals, R, threshold)
     used = weights
     for _ in range(iterations):
-        used = cauchy_weights(normals, weights, labels, R)
-        system = normal_equations(normals, used, labels, R)
+        system = normal_equations(normals, weights, labels, R)
         if system is None:
             break
-        r, J, JtWJ = system
-        d = -np.linalg.solve(JtWJ, J.T @ (used[labels >= 0] * r))
+        r, J, _ = system
+        w = cauchy_weights(weights[labels >= 0], r)
+        d = -np.linalg.solve((J * w[:, None]).T @ J, J.T @ (w * r))
+        used = np.zeros(len(normals))
+        used[labels >= 0] = w
         R = exp_map(d) @ R
         labels = label_planes(normals, R, threshold)
     return R, labels, used
 
 
-def cauchy_weights(normals: np.ndarray, weights: np.ndarray, labels: np.ndarray, R: np.ndarray) -> np.ndarray:
-    """w_i / (1 + z_i^2 / CAUCHY_C^2), z_i^2 = w_i r_i^2 / s^2: plane i's residual r_i = n_i . r_label(i)
-    against the scale its weight implies (s^2 = sum w r^2 / n over the labelled planes). A plane far
-    off for its weight (a long distractor line within the threshold of an axis) loses its pull."""
-    use = labels >= 0
-    r = np.einsum("ij,ji->i", normals[use], R[:, labels[use]])
-    w = weights[use]
-    s2 = float(w @ (r * r)) / max(1, len(r))
-    out = np.zeros_like(weights, dtype=float)
-    out[use] = w / (1.0 + w * r * r / (CAUCHY_C**2 * s2)) if s2 > 0.0 else w
-    return out
+def cauchy_weights(weights: np.ndarray, residuals: np.ndarray) -> np.ndarray:
+    """w_i / (1 + z_i^2 / CAUCHY_C^2), z_i^2 = w_i r_i^2 / s^2: each plane's residual against the scale
+    its weight implies (s^2 = sum w r^2 / n). A plane far off for its weight (a long distractor line
+    within the threshold of an axis) loses its pull."""
+    wr2 = weights * residuals * residuals
+    s2 = float(wr2.sum()) / max(1, len(wr2))
+    return weights / (1.0 + wr2 / (CAUCHY_C**2 * s2)) if s2 > 0.0 else weights
 
 
 def normal_equations(
