@@ -31,7 +31,7 @@ vp_attitude_node:
     # 5. Acceptance.
     min_planes_per_direction: 3      # on each of the two best-supported directions
     max_orthogonality_error_deg: 5.0 # refits of the two best-supported directions vs 90 deg (if both have 2 x min planes)
-    max_fit_rms_deg: 0.6             # RMS of asin(n . v) over the refit's inliers
+    max_fit_rms_deg: 0.6             # RMS of asin(n . v) over the refit's inliers, under the refit's weights
     attitude_sigma_floor_px: 0.5     # added in quadrature to the refit's sigma per axis, in pixels at the centre (1/f rad each)
     gate_chi2: 16.27                 # jump gate: squared Mahalanobis distance to the prediction (3 dof, p = 0.999)
     default_prior_sigma_deg: 2.0     # per-axis sigma of /odom's attitude when it declares no covariance, or of no /odom

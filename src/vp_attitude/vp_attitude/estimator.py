@@ -217,11 +217,18 @@ def _fit_figures(
         cov_cam=cov_cam,
         plane_labels=labels,
         planes_per_direction=tuple(int(c) for c in np.bincount(labels[used], minlength=3)),
-        fit_rms_deg=float(np.degrees(np.sqrt(np.mean(np.arcsin(np.abs(residual)) ** 2)))) if used.any() else math.nan,
+        fit_rms_deg=_weighted_rms_deg(np.arcsin(np.abs(residual)), weights[used]),
         orthogonality_deg=_orthogonality_error_deg(normals, labels, R, params.min_planes_per_direction),
         jump_deg=rotation_angle_deg(R, R_prior),
         jump_chi2=mahalanobis2(R, R_prior, cov_jump),
     )
+
+
+def _weighted_rms_deg(angles: np.ndarray, weights: np.ndarray) -> float:
+    """RMS of the angles (rad) under the refit's weights, in degrees (NaN without weight): the fit
+    figure of the residuals the weighted refit minimises."""
+    total = float(weights.sum())
+    return math.degrees(math.sqrt(float(weights @ (angles * angles)) / total)) if total > 0.0 else math.nan
 
 
 def _orthogonality_error_deg(normals: np.ndarray, labels: np.ndarray, R: np.ndarray, min_planes: int) -> float:
