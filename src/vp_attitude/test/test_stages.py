@@ -9,7 +9,7 @@ from fisheye_camera.camera import FisheyeModel
 from vp_attitude.edges import EdgePixels, cross, detect_edges, norm
 from vp_attitude.great_circles import extract_planes
 from vp_attitude.params import VpParams
-from vp_attitude.rotation import exp_map, log_map, order_rotation, rotation_angle_deg
+from vp_attitude.rotation import order_rotation, rotation_angle_deg
 from vp_attitude.vanishing import dominant_direction, ransac_iterations, refine_rotation, three_directions
 
 PARAMS = VpParams.load()
@@ -86,19 +86,6 @@ def test_weighted_refit_trusts_long_lines_and_discounts_a_heavy_outlier(seed: in
     assert labels[-1] >= 0 and used[-1] < 20.0  # labelled, but its Cauchy weight is cut by 10x or more
     assert rotation_angle_deg(weighted, R) < 0.04
     assert rotation_angle_deg(weighted, R) < 0.5 * rotation_angle_deg(plain, R)
-
-
-def test_exp_and_log_maps_match_scipy_up_to_pi() -> None:
-    rng = np.random.default_rng(2)
-    w = rng.standard_normal((500, 3))
-    w *= (rng.uniform(0.0, np.pi, 500) / np.linalg.norm(w, axis=1))[:, None]
-    w[:3] *= 1e-9                                                     # near the identity
-    w[3:6] *= (np.pi - 1e-7) / np.linalg.norm(w[3:6], axis=1)[:, None]  # near pi
-    R = Rotation.from_rotvec(w).as_matrix()
-    np.testing.assert_allclose(exp_map(w), R, atol=1e-14)
-    back = log_map(R)
-    err = np.minimum(np.linalg.norm(back - w, axis=1), np.linalg.norm(back + w, axis=1))  # +-pi alike
-    assert err.max() < 1e-12 and np.linalg.norm(back[6:] - w[6:], axis=1).max() < 1e-12
 
 
 def great_circle_edges(normals: list[np.ndarray], per_circle: int, noise_deg: float, rng) -> EdgePixels:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import itertools
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 _SIGNED_PERMUTATIONS: np.ndarray = np.array(
     [
@@ -43,40 +44,4 @@ def order_rotation(directions: np.ndarray, R_prior: np.ndarray) -> np.ndarray:
 
 def rotation_angle_deg(R_a: np.ndarray, R_b: np.ndarray) -> float:
     """Angle of R_a^T R_b in degrees."""
-    return float(np.degrees(np.linalg.norm(log_map(R_a.T @ R_b))))
-
-
-def exp_map(w: np.ndarray) -> np.ndarray:
-    """Rotation matrices (..., 3, 3) of rotation vectors (..., 3), Rodrigues' formula
-    I + sin(t)/t [w]x + (1 - cos t)/t^2 [w]x^2 (series below 1e-4 rad)."""
-    w = np.asarray(w, dtype=float)
-    t2 = np.einsum("...i,...i->...", w, w)
-    t = np.sqrt(t2)
-    small = t < 1e-4
-    safe = np.where(small, 1.0, t)
-    a = np.where(small, 1.0 - t2 / 6.0, np.sin(safe) / safe)
-    b = np.where(small, 0.5 - t2 / 24.0, (1.0 - np.cos(safe)) / (safe * safe))
-    zero = np.zeros_like(t)
-    K = np.stack([zero, -w[..., 2], w[..., 1], w[..., 2], zero, -w[..., 0], -w[..., 1], w[..., 0], zero], axis=-1)
-    K = K.reshape(*w.shape[:-1], 3, 3)
-    return np.eye(3) + a[..., None, None] * K + b[..., None, None] * (K @ K)
-
-
-def log_map(R: np.ndarray) -> np.ndarray:
-    """Rotation vectors (..., 3) of rotation matrices (..., 3, 3), angle in [0, pi], through the unit
-    quaternion taken from the largest of trace and diagonal (Shepperd's method, exact near pi)."""
-    R = np.asarray(R, dtype=float)
-    r = {(i, j): R[..., i, j] for i in range(3) for j in range(3)}
-    tr = r[0, 0] + r[1, 1] + r[2, 2]
-    cases = np.stack([
-        np.stack([1.0 + tr, r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]], axis=-1),
-        np.stack([r[2, 1] - r[1, 2], 1.0 + 2.0 * r[0, 0] - tr, r[0, 1] + r[1, 0], r[0, 2] + r[2, 0]], axis=-1),
-        np.stack([r[0, 2] - r[2, 0], r[0, 1] + r[1, 0], 1.0 + 2.0 * r[1, 1] - tr, r[1, 2] + r[2, 1]], axis=-1),
-        np.stack([r[1, 0] - r[0, 1], r[0, 2] + r[2, 0], r[1, 2] + r[2, 1], 1.0 + 2.0 * r[2, 2] - tr], axis=-1),
-    ], axis=-2)
-    pick = np.stack([tr, r[0, 0], r[1, 1], r[2, 2]], axis=-1).argmax(axis=-1)
-    q = np.take_along_axis(cases, pick[..., None, None], axis=-2)[..., 0, :]
-    q *= np.where(q[..., :1] < 0.0, -1.0, 1.0) / np.linalg.norm(q, axis=-1, keepdims=True)
-    s = np.linalg.norm(q[..., 1:], axis=-1)
-    scale = np.where(s > 1e-12, 2.0 * np.arctan2(s, q[..., 0]) / np.maximum(s, 1e-300), 2.0)
-    return q[..., 1:] * scale[..., None]
+    return float(np.degrees(Rotation.from_matrix(R_a.T @ R_b).magnitude()))

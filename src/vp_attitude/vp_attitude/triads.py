@@ -19,10 +19,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from .edges import cross
 from .params import VpParams
-from .rotation import exp_map, log_map, order_rotation
+from .rotation import order_rotation
 from .vanishing import dominant_direction, orthogonal_direction
 
 
@@ -87,7 +88,7 @@ def best_triad(
     d = np.abs(normals @ R)
     label = np.where(d.min(axis=2) < params.refine_threshold, d.argmin(axis=2), 3)
     support = (label[..., None] == np.arange(3)).sum(axis=1)
-    e = log_map(R_prior.T @ R)
+    e = Rotation.from_matrix(R_prior.T @ R).as_rotvec()
     inside = np.einsum("si,si->s", e, np.linalg.solve(cov_gate, e.T).T) <= params.gate_chi2
     score = np.log1p(support).sum(axis=1)
     best = int(np.lexsort((score, inside))[-1])
@@ -120,5 +121,5 @@ def refine_all(normals: np.ndarray, R: np.ndarray, threshold: float, iterations:
         if ok.any():
             g = np.einsum("sni,sn->si", J[ok], r[ok] * used[ok])
             step[ok] = -np.linalg.solve(JtJ[ok], g[..., None])[..., 0]
-        R = exp_map(step) @ R
+        R = Rotation.from_rotvec(step).as_matrix() @ R
     return R

@@ -12,8 +12,8 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
-from .rotation import log_map
 from .vanishing import normal_equations
 
 
@@ -61,7 +61,7 @@ def camera_to_world(cov_cam: np.ndarray, R_cam_world: np.ndarray) -> np.ndarray:
 
 def attitude_error(R_est: np.ndarray, R_pred: np.ndarray) -> np.ndarray:
     """Rotation vector (world axes, rad) of R_pred^T R_est, both R_cam_world."""
-    return log_map(R_pred.T @ R_est)
+    return Rotation.from_matrix(R_pred.T @ R_est).as_rotvec()
 
 
 def mahalanobis2(R_est: np.ndarray, R_pred: np.ndarray, cov_world: np.ndarray) -> float:

@@ -13,7 +13,6 @@ import numpy as np
 
 from .edges import cross, norm
 from .great_circles import smallest_eigvec
-from .rotation import exp_map
 
 
 def ransac_iterations(confidence: float, inlier_ratio: float, sample_size: int = 2) -> int:
@@ -147,7 +146,7 @@ def refine_rotation(
         d = -np.linalg.solve((J * w[:, None]).T @ J, J.T @ (w * r))
         used = np.zeros(len(normals))
         used[labels >= 0] = w
-        R = exp_map(d) @ R
+        R = _exp(d) @ R
         labels = label_planes(normals, R, threshold)
     return R, labels, used
 
@@ -179,3 +178,13 @@ def normal_equations(
     if not eig[0] > 1e-8 * eig[2]:
         return None
     return np.einsum("ij,ij->i", n, c), J, JtWJ
+
+
+def _exp(w: np.ndarray) -> np.ndarray:
+    """Rodrigues' formula."""
+    theta = float(np.linalg.norm(w))
+    K = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+    if theta < 1e-12:
+        return np.eye(3) + K
+    K /= theta
+    return np.eye(3) + math.sin(theta) * K + (1.0 - math.cos(theta)) * K @ K
