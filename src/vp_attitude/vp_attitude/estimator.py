@@ -181,7 +181,8 @@ def refit_weights(support: np.ndarray, length_deg: np.ndarray) -> np.ndarray:
     ~ sigma^2 / N and a tilt about the arc's middle of variance ~ 12 sigma^2 / (N L^2); which of
     the two reaches n . v depends on where v lies on the circle. The seed's refit (§3.2 step 7)
     weighs every plane alike; of N, N L and N L^2, N L gave the lowest median and p99 error on the
-    stress renders (0.10 / 0.07 / 0.07 deg median, 0.28 / 0.24 / 0.37 deg p99, against 0.15 / 0.42)."""
+    stress renders (0.10 / 0.07 / 0.07 deg median, 0.28 / 0.24 / 0.37 deg p99, against 0.15 / 0.42;
+    offline, with the prior at the truth plus 7 deg, before the Cauchy reweighting)."""
     return support * np.radians(length_deg)
 
 
