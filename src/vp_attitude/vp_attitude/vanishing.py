@@ -76,8 +76,8 @@ def _most_voted(normals: np.ndarray, v: np.ndarray, threshold: float, min_separa
     if not ok.any():
         return None
     v = v.compress(ok, axis=0) / v_norm.compress(ok)[:, None]
-    dots = normals @ v.T
-    votes = np.count_nonzero(np.abs(dots, out=dots) < threshold, axis=0)
+    dots = v.astype(np.float32) @ normals.astype(np.float32).T  # votes at ~0.1 need no double precision
+    votes = (np.abs(dots, out=dots) < threshold).view(np.uint8).sum(axis=1, dtype=np.int32)
     return v[np.argmax(votes)]
 
 
@@ -122,43 +122,62 @@ def label_planes(normals: np.ndarray, R: np.ndarray, threshold: float) -> np.nda
     return label
 
 
-def refine_rotation(
-    normals: np.ndarray, R: np.ndarray, threshold: float, iterations: int = 4
-) -> tuple[np.ndarray, np.ndarray]:
-    """Joint least squares: min sum (n_i . R e_label(i))^2 over R in SO(3) (Gauss-Newton).
+CAUCHY_C = 2.385
+"""Scale of the Cauchy weights in refine_rotation (95 % efficiency on Gaussian residuals)."""
 
-    Returns the refined R and the labels of its inliers. Left perturbation
-    R <- exp([d]x) R: the residual changes by d . (r_j x n_i).
+
+def refine_rotation(
+    normals: np.ndarray, weights: np.ndarray, R: np.ndarray, threshold: float, iterations: int = 4
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Joint robust least squares: min sum w_i rho(n_i . R e_label(i)) over R in SO(3), by Gauss-Newton
+    iteratively reweighted (each step weighs plane i by cauchy_weights).
+
+    Returns the refined R, the labels of its inliers and the weights of the last step (0 for the
+    unlabelled). Left perturbation R <- exp([d]x) R: the residual changes by d . (r_j x n_i).
     """
     labels = label_planes(normals, R, threshold)
+    used = weights
     for _ in range(iterations):
-        system = normal_equations(normals, labels, R)
+        system = normal_equations(normals, weights, labels, R)
         if system is None:
             break
-        r, J, JtJ = system
-        d = -np.linalg.solve(JtJ, J.T @ r)
+        r, J, _ = system
+        w = cauchy_weights(weights[labels >= 0], r)
+        d = -np.linalg.solve((J * w[:, None]).T @ J, J.T @ (w * r))
+        used = np.zeros(len(normals))
+        used[labels >= 0] = w
         R = _exp(d) @ R
         labels = label_planes(normals, R, threshold)
-    return R, labels
+    return R, labels, used
+
+
+def cauchy_weights(weights: np.ndarray, residuals: np.ndarray) -> np.ndarray:
+    """w_i / (1 + z_i^2 / CAUCHY_C^2), z_i^2 = w_i r_i^2 / s^2: each plane's residual against the scale
+    its weight implies (s^2 = sum w r^2 / n). A plane far off for its weight (a long distractor line
+    within the threshold of an axis) loses its pull."""
+    wr2 = weights * residuals * residuals
+    s2 = float(wr2.sum()) / max(1, len(wr2))
+    return weights / (1.0 + wr2 / (CAUCHY_C**2 * s2)) if s2 > 0.0 else weights
 
 
 def normal_equations(
-    normals: np.ndarray, labels: np.ndarray, R: np.ndarray
+    normals: np.ndarray, weights: np.ndarray, labels: np.ndarray, R: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     """Residuals r_i = n_i . r_label(i) of the labelled normals, their Jacobian J_i = r_label(i) x n_i
-    for R <- exp([d]x) R, and J^T J; None with fewer than 3 labelled normals or a near-singular J^T J
-    (smallest eigenvalue below 1e-8 of the largest, as triads.refine_all)."""
+    for R <- exp([d]x) R, and J^T W J (W = diag of their weights); None with fewer than 3 labelled
+    normals or a near-singular J^T W J (smallest eigenvalue below 1e-8 of the largest, as
+    triads.refine_all)."""
     use = labels >= 0
     if use.sum() < 3:
         return None
     n = normals[use]
     c = R[:, labels[use]].T
     J = cross(c, n)
-    JtJ = J.T @ J
-    eig = np.linalg.eigvalsh(JtJ)
+    JtWJ = (J * weights[use][:, None]).T @ J
+    eig = np.linalg.eigvalsh(JtWJ)
     if not eig[0] > 1e-8 * eig[2]:
         return None
-    return np.einsum("ij,ij->i", n, c), J, JtJ
+    return np.einsum("ij,ij->i", n, c), J, JtWJ
 
 
 def _exp(w: np.ndarray) -> np.ndarray:
