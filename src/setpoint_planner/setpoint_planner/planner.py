@@ -155,6 +155,8 @@ class CorridorPlanner:
         if self.R_world_corridor is None:
             c.held_without_vision += 1
             return self._current()
+        self.aligned = self.aligned or abs(np.angle(np.exp(1j * (heading - self.yaw)))) <= np.radians(
+            self.params.align_deg)
         self._place_corridor(position, corridor)
         ahead = self._distance_ahead(position, range_front)
 
@@ -162,10 +164,8 @@ class CorridorPlanner:
             self._take_turn(position, ahead)
             return self._current()
         if not self.aligned:
-            if abs(np.angle(np.exp(1j * (heading - self.yaw)))) > np.radians(self.params.align_deg):
-                self._centre()  # the hold at the turn follows the new corridor's centre line once seen
-                return self._current()
-            self.aligned = True
+            self._centre()  # the hold at the turn follows the new corridor's centre line once seen
+            return self._current()
         if self.phase is Phase.LAST_CORRIDOR and ahead < self.params.stop_distance_m:
             self.phase = Phase.COMPLETE
             self.setpoint = np.array([position[0], position[1], self.params.altitude_m])
@@ -214,7 +214,9 @@ class CorridorPlanner:
 
     def _place_corridor(self, position: np.ndarray, fix: CorridorFix | None) -> None:
         """Centre line and end wall in the odometry frame from a corridor pose measured along the
-        current corridor axis; otherwise they stay where the last one put them."""
+        current corridor axis; otherwise they stay where the last one put them. The end wall only
+        once the vehicle faces the corridor: in mid-turn, lines across the new corridor seen
+        obliquely (a doorway, a column's foot) can pass for it."""
         if fix is not None and not self.aligned and np.allclose(fix.along, FIRST_AXIS):
             self._place_turn(position, fix)
             return
@@ -238,7 +240,7 @@ class CorridorPlanner:
                     self.centre_drift = moved / (self.counters.updates - self.centre_update)
                 self.centre_line, self.centre_measured, self.outliers_in_row = centre, True, 0
                 self.centre_update = self.counters.updates
-        if fix.end_m is not None:
+        if fix.end_m is not None and self.aligned:
             self.end_wall = camera + fix.end_m * forward
 
     def _place_turn(self, position: np.ndarray, fix: CorridorFix) -> None:

@@ -181,9 +181,14 @@ def test_the_held_turn_point_follows_the_first_corridors_pose_while_the_vehicle_
     np.testing.assert_allclose(planner.centre_line, sp.position, atol=1e-9)
     R60 = Rotation.from_euler("z", np.radians(60.0)).as_matrix()
     sp = planner.advance_setpoint(np.array([39.05, 0.12, 1.5]), R60, R_BASE_CAM, perfect_vision(R60), 9.0,
-                                  fix(0.0, None, along=(0.0, 1.0, 0.0)))
+                                  fix(0.0, 14.8, along=(0.0, 1.0, 0.0)))
     np.testing.assert_allclose(sp.position, [39.05, 0.10, 1.5], atol=1e-9)
     assert planner.counters.corridor_fixes == 3 and not planner.aligned
+    assert planner.end_wall is None  # an end wall seen in mid-turn is not believed
+    R_new = Rotation.from_euler("z", np.pi / 2).as_matrix()
+    planner.advance_setpoint(np.array([39.05, 0.12, 1.5]), R_new, R_BASE_CAM, perfect_vision(R_new), 9.0,
+                             fix(0.0, 29.0, along=(0.0, 1.0, 0.0)))
+    assert planner.aligned and planner.end_wall[1] == pytest.approx(29.12)
 
 
 def test_the_centre_line_is_carried_along_the_drift_of_the_last_two_poses():
