@@ -90,6 +90,12 @@ def advance_step(R_world_corridor: np.ndarray, axis: np.ndarray, step_m: float) 
 FIRST_AXIS = np.array([1.0, 0.0, 0.0])
 """The first corridor's axis in the corridor frame (C's x)."""
 
+END_WALL_MAX_AGE = 2
+"""Vision updates after which an end wall not seen again is forgotten. A real one is seen in nearly
+every frame as the vehicle nears it (in the ten drift_vision flights, 97 of the 110 frames within
+6 m of it, never more than two missed in a row); a table or bench across the corridor, picked once
+far ahead, is not, and would otherwise take the turn where it stood."""
+
 OUTLIERS_TO_REANCHOR = 3
 """Consecutive centre-line outliers after which the corridor poses are believed again (the
 centre line they jumped from was the wrong one)."""
@@ -109,6 +115,7 @@ class CorridorPlanner:
     turn_position: np.ndarray | None = None
     centre_line: np.ndarray | None = None  # a point (x, y, z) of the current corridor's centre line, odometry frame
     end_wall: np.ndarray | None = None     # a point of its end wall, odometry frame
+    end_update: int = 0                # counters.updates when the end wall was last seen
     centre_measured: bool = False      # the centre line came from a corridor pose (not the turn's setpoint)
     centre_drift: float = 0.0          # its motion along the left axis per vision update (the odometry's drift), m
     centre_update: int = 0             # counters.updates when it was last measured
@@ -184,7 +191,7 @@ class CorridorPlanner:
         odometry frame) to drift_lead vision updates after this one: the setpoint holds for a whole
         update while the odometry keeps drifting."""
         if self.params.lateral_source == "vision" and self.centre_line is not None:
-            lateral = self._lateral_axis()
+            lateral = self._axes()[1]
             centre = self.centre_line
             if self.centre_measured:
                 ahead = self.counters.updates - self.centre_update + self.params.drift_lead
@@ -208,9 +215,6 @@ class CorridorPlanner:
         forward = advance_step(self.R_world_corridor, self.corridor_axis(), 1.0)
         forward /= np.linalg.norm(forward)
         return forward, np.array([-forward[1], forward[0], 0.0])
-
-    def _lateral_axis(self) -> np.ndarray:
-        return self._axes()[1]
 
     def _place_corridor(self, position: np.ndarray, fix: CorridorFix | None) -> None:
         """Centre line and end wall in the odometry frame from a corridor pose measured along the
@@ -241,7 +245,7 @@ class CorridorPlanner:
                 self.centre_line, self.centre_measured, self.outliers_in_row = centre, True, 0
                 self.centre_update = self.counters.updates
         if fix.end_m is not None and self.aligned:
-            self.end_wall = camera + fix.end_m * forward
+            self.end_wall, self.end_update = camera + fix.end_m * forward, self.counters.updates
 
     def _place_turn(self, position: np.ndarray, fix: CorridorFix) -> None:
         """While the vehicle yaws at the turn and still faces the first corridor: its corridor pose
@@ -264,9 +268,12 @@ class CorridorPlanner:
             self.centre_line = self.setpoint.copy()
 
     def _distance_ahead(self, position: np.ndarray, range_front: float) -> float:
-        """To the end wall: the front range, or the vision's end wall (inf before it was seen)."""
+        """To the end wall: the front range, or the vision's end wall (inf before it was seen, or
+        when it was not seen again within END_WALL_MAX_AGE updates)."""
         if self.params.turn_trigger == "range":
             return range_front
+        if self.end_wall is not None and self.counters.updates - self.end_update > END_WALL_MAX_AGE:
+            self.end_wall = None
         if self.end_wall is None:
             return math.inf
         return float(self._axes()[0] @ (self.end_wall - position))

@@ -208,6 +208,20 @@ def test_the_centre_line_is_carried_along_the_drift_of_the_last_two_poses():
     assert planner.centre_drift == pytest.approx(0.04) and sp.position[1] == pytest.approx(0.18, abs=1e-9)
 
 
+def test_an_end_wall_not_seen_again_is_forgotten():
+    """A line across the corridor picked once 9.7 m ahead (furniture) and never again does not take
+    the turn when the vehicle reaches it; an end wall seen in every frame does."""
+    planner = CorridorPlanner(params(lateral="vision", trigger="vision"))
+    R = np.eye(3)
+    planner.advance_setpoint(np.array([0.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0, 9.7))
+    for k in range(1, 9):
+        planner.advance_setpoint(np.array([float(k), 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0))
+    assert planner.phase is Phase.FIRST_CORRIDOR and planner.end_wall is None
+    for x in (35.0, 36.0, 37.6):
+        planner.advance_setpoint(np.array([x, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0, 40.0 - x))
+    assert planner.phase is Phase.LAST_CORRIDOR
+
+
 def test_odometry_heading_ignores_the_vision():
     """heading_source odometry: the advance follows the odometry frame's x, whatever the vision says."""
     planner = CorridorPlanner(params(heading="odometry"))
