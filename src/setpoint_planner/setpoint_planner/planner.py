@@ -189,12 +189,13 @@ class CorridorPlanner:
         """With lateral_source 'vision': the setpoint onto the centre line (its lateral part). A measured
         line is carried along the drift its last two poses showed (the odometry's drift moves it in the
         odometry frame) to drift_lead vision updates after this one: the setpoint holds for a whole
-        update while the odometry keeps drifting."""
+        update while the odometry keeps drifting. Over missed poses, by one update more at most: the
+        drift stays correlated over about one update (lag-1 correlation 0.2-0.8 in mems)."""
         if self.params.lateral_source == "vision" and self.centre_line is not None:
             lateral = self._axes()[1]
             centre = self.centre_line
             if self.centre_measured:
-                ahead = self.counters.updates - self.centre_update + self.params.drift_lead
+                ahead = min(self.counters.updates - self.centre_update, 1) + self.params.drift_lead
                 centre = centre + self.centre_drift * ahead * lateral
             self.setpoint -= float(lateral @ (self.setpoint - centre)) * lateral
 

@@ -194,7 +194,7 @@ def test_the_held_turn_point_follows_the_first_corridors_pose_while_the_vehicle_
 def test_the_centre_line_is_carried_along_the_drift_of_the_last_two_poses():
     """The odometry drifts 4 cm per update to the right: the vision's centre line moves 4 cm left
     per update in the odometry frame. Once two poses measured it, the setpoint leads it by half an
-    update (drift_lead 0.5), and a missed pose carries it one more update."""
+    update (drift_lead 0.5), and missed poses carry it one more update at most."""
     planner = CorridorPlanner(params(lateral="vision", drift_lead=0.5))
     R = np.eye(3)
     for k in range(3):
@@ -204,8 +204,10 @@ def test_the_centre_line_is_carried_along_the_drift_of_the_last_two_poses():
     assert sp.position[1] == pytest.approx(0.08 + 0.5 * 0.04, abs=1e-9)
     sp = planner.advance_setpoint(np.array([3.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, None)
     assert sp.position[1] == pytest.approx(0.08 + 1.5 * 0.04, abs=1e-9)
-    sp = planner.advance_setpoint(np.array([4.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, fix(-0.16))
-    assert planner.centre_drift == pytest.approx(0.04) and sp.position[1] == pytest.approx(0.18, abs=1e-9)
+    sp = planner.advance_setpoint(np.array([3.5, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, None)
+    assert sp.position[1] == pytest.approx(0.08 + 1.5 * 0.04, abs=1e-9)  # one update more at most
+    sp = planner.advance_setpoint(np.array([4.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, fix(-0.2))
+    assert planner.centre_drift == pytest.approx(0.04) and sp.position[1] == pytest.approx(0.22, abs=1e-9)
 
 
 def test_an_end_wall_not_seen_again_is_forgotten():
