@@ -90,11 +90,11 @@ def advance_step(R_world_corridor: np.ndarray, axis: np.ndarray, step_m: float) 
 FIRST_AXIS = np.array([1.0, 0.0, 0.0])
 """The first corridor's axis in the corridor frame (C's x)."""
 
-END_WALL_MAX_AGE = 2
-"""Vision updates after which an end wall not seen again is forgotten. A real one is seen in nearly
-every frame as the vehicle nears it (in the ten drift_vision flights, 97 of the 110 frames within
-6 m of it, never more than two missed in a row); a table or bench across the corridor, picked once
-far ahead, is not, and would otherwise take the turn where it stood."""
+END_WALL_SIGHTINGS = 2
+"""Corridor poses with an end wall (in this corridor) before the turn or the stop may come from it;
+the latest places it. A real end wall is seen again as the vehicle nears it (at 320x240, at least
+twice in the 6 m before the stop); a table or bench across the corridor, picked once far ahead, is
+not, and would otherwise take the turn where it stood."""
 
 OUTLIERS_TO_REANCHOR = 3
 """Consecutive centre-line outliers after which the corridor poses are believed again (the
@@ -115,7 +115,7 @@ class CorridorPlanner:
     turn_position: np.ndarray | None = None
     centre_line: np.ndarray | None = None  # a point (x, y, z) of the current corridor's centre line, odometry frame
     end_wall: np.ndarray | None = None     # a point of its end wall, odometry frame
-    end_update: int = 0                # counters.updates when the end wall was last seen
+    end_sightings: int = 0             # corridor poses that placed the end wall (this corridor)
     centre_measured: bool = False      # the centre line came from a corridor pose (not the turn's setpoint)
     centre_drift: float = 0.0          # its motion along the left axis per vision update (the odometry's drift), m
     centre_update: int = 0             # counters.updates when it was last measured
@@ -246,7 +246,7 @@ class CorridorPlanner:
                 self.centre_line, self.centre_measured, self.outliers_in_row = centre, True, 0
                 self.centre_update = self.counters.updates
         if fix.end_m is not None and self.aligned:
-            self.end_wall, self.end_update = camera + fix.end_m * forward, self.counters.updates
+            self.end_wall, self.end_sightings = camera + fix.end_m * forward, self.end_sightings + 1
 
     def _place_turn(self, position: np.ndarray, fix: CorridorFix) -> None:
         """While the vehicle yaws at the turn and still faces the first corridor: its corridor pose
@@ -269,13 +269,10 @@ class CorridorPlanner:
             self.centre_line = self.setpoint.copy()
 
     def _distance_ahead(self, position: np.ndarray, range_front: float) -> float:
-        """To the end wall: the front range, or the vision's end wall (inf before it was seen, or
-        when it was not seen again within END_WALL_MAX_AGE updates)."""
+        """To the end wall: the front range, or the vision's end wall (inf before END_WALL_SIGHTINGS)."""
         if self.params.turn_trigger == "range":
             return range_front
-        if self.end_wall is not None and self.counters.updates - self.end_update > END_WALL_MAX_AGE:
-            self.end_wall = None
-        if self.end_wall is None:
+        if self.end_wall is None or self.end_sightings < END_WALL_SIGHTINGS:
             return math.inf
         return float(self._axes()[0] @ (self.end_wall - position))
 
@@ -291,7 +288,7 @@ class CorridorPlanner:
         self.turn_position = np.asarray(position, dtype=float).copy()
         self.phase = Phase.LAST_CORRIDOR
         self.aligned = False
-        self.end_wall = None
+        self.end_wall, self.end_sightings = None, 0
         self.centre_line = self.setpoint.copy()
         self.centre_measured, self.centre_drift = False, 0.0
 

@@ -150,7 +150,8 @@ def test_frames_without_a_corridor_pose_dead_reckon_from_the_last_one():
 def test_vision_trigger_takes_the_turn_and_stops_from_the_end_wall_distance(turn, sign):
     planner = CorridorPlanner(params(turn, lateral="vision", trigger="vision"))
     R = np.eye(3)
-    planner.advance_setpoint(np.array([36.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 0.1, fix(0.0, 4.0))
+    for x in (35.0, 36.0):  # two sightings of the end wall at x = 40 that agree
+        planner.advance_setpoint(np.array([x, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 0.1, fix(0.0, 40.0 - x))
     assert planner.phase is Phase.FIRST_CORRIDOR  # the range (0.1 m) is not used
     sp = planner.advance_setpoint(np.array([37.6, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0)
     assert planner.phase is Phase.LAST_CORRIDOR  # 2.4 m from the end wall by dead reckoning
@@ -160,6 +161,8 @@ def test_vision_trigger_takes_the_turn_and_stops_from_the_end_wall_distance(turn
     planner.advance_setpoint(np.array([38.8, 0.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned), 0.1,
                              fix(0.05, 10.0, along=new_axis))
     assert planner.phase is Phase.LAST_CORRIDOR and planner.centre_line[0] == pytest.approx(38.8 + sign * 0.05)
+    planner.advance_setpoint(np.array([38.8, sign * 4.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned), 0.1,
+                             fix(0.0, 6.0, along=new_axis))
     sp = planner.advance_setpoint(np.array([38.8, sign * 8.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned),
                                   0.1, None)
     assert planner.phase is Phase.COMPLETE  # 2.0 m from the new end wall, under stop_distance_m
@@ -172,6 +175,7 @@ def test_the_held_turn_point_follows_the_first_corridors_pose_while_the_vehicle_
     past 45 deg the new corridor's pose places its centre line."""
     planner = CorridorPlanner(params("left", lateral="vision", trigger="vision"))
     R = np.eye(3)
+    planner.advance_setpoint(np.array([36.6, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0, fix(0.0, 3.4))
     planner.advance_setpoint(np.array([37.6, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0, fix(0.0, 2.4))
     assert planner.phase is Phase.LAST_CORRIDOR and not planner.aligned
     R20 = Rotation.from_euler("z", np.radians(20.0)).as_matrix()
@@ -183,7 +187,7 @@ def test_the_held_turn_point_follows_the_first_corridors_pose_while_the_vehicle_
     sp = planner.advance_setpoint(np.array([39.05, 0.12, 1.5]), R60, R_BASE_CAM, perfect_vision(R60), 9.0,
                                   fix(0.0, 14.8, along=(0.0, 1.0, 0.0)))
     np.testing.assert_allclose(sp.position, [39.05, 0.10, 1.5], atol=1e-9)
-    assert planner.counters.corridor_fixes == 3 and not planner.aligned
+    assert planner.counters.corridor_fixes == 4 and not planner.aligned
     assert planner.end_wall is None  # an end wall seen in mid-turn is not believed
     R_new = Rotation.from_euler("z", np.pi / 2).as_matrix()
     planner.advance_setpoint(np.array([39.05, 0.12, 1.5]), R_new, R_BASE_CAM, perfect_vision(R_new), 9.0,
@@ -210,17 +214,17 @@ def test_the_centre_line_is_carried_along_the_drift_of_the_last_two_poses():
     assert planner.centre_drift == pytest.approx(0.04) and sp.position[1] == pytest.approx(0.22, abs=1e-9)
 
 
-def test_an_end_wall_not_seen_again_is_forgotten():
+def test_an_end_wall_seen_once_takes_no_turn():
     """A line across the corridor picked once 9.7 m ahead (furniture) and never again does not take
-    the turn when the vehicle reaches it; an end wall seen in every frame does."""
+    the turn when the vehicle reaches it; the end wall, seen once more (with misses between), does."""
     planner = CorridorPlanner(params(lateral="vision", trigger="vision"))
     R = np.eye(3)
     planner.advance_setpoint(np.array([0.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0, 9.7))
-    for k in range(1, 9):
+    for k in range(1, 12):
         planner.advance_setpoint(np.array([float(k), 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0))
-    assert planner.phase is Phase.FIRST_CORRIDOR and planner.end_wall is None
-    for x in (35.0, 36.0, 37.6):
-        planner.advance_setpoint(np.array([x, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0, 40.0 - x))
+    assert planner.phase is Phase.FIRST_CORRIDOR and planner.end_sightings == 1
+    for x, end in ((35.0, None), (36.0, 4.1), (37.0, None), (37.7, None)):
+        planner.advance_setpoint(np.array([x, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0, end))
     assert planner.phase is Phase.LAST_CORRIDOR
 
 
