@@ -211,9 +211,10 @@ class CorridorPlanner:
         elif self.R_world_corridor is not None:
             self.counters.fallbacks += 1
 
-    def _axes(self) -> tuple[np.ndarray, np.ndarray]:
-        """The current corridor's forward and left axes in the odometry frame, horizontal, unit."""
-        forward = advance_step(self.R_world_corridor, self.corridor_axis(), 1.0)
+    def _axes(self, axis: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Forward and left axes in the odometry frame, horizontal, unit, of the corridor along `axis`
+        (corridor frame; default the current corridor's)."""
+        forward = advance_step(self.R_world_corridor, self.corridor_axis() if axis is None else axis, 1.0)
         forward /= np.linalg.norm(forward)
         return forward, np.array([-forward[1], forward[0], 0.0])
 
@@ -257,9 +258,7 @@ class CorridorPlanner:
             self.counters.corridor_dead_reckoned += 1
             return
         self.counters.corridor_fixes += 1
-        forward = advance_step(self.R_world_corridor, FIRST_AXIS, 1.0)
-        forward /= np.linalg.norm(forward)
-        left = np.array([-forward[1], forward[0], 0.0])
+        forward, left = self._axes(FIRST_AXIS)
         camera = position + fix.camera_offset
         if fix.lateral_m is not None:
             self.setpoint -= float(left @ (self.setpoint - camera) + fix.lateral_m) * left
