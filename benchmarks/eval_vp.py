@@ -16,6 +16,7 @@ Failure = rejected, or error > 5 deg. Prints per-scene and overall figures for e
     python benchmarks/eval_vp.py --scenes two_corridors,straight_70m --frames 80 --prior-noise-deg 5
     python benchmarks/eval_vp.py --save DIR ...     # also keep PNGs + frames.json
     python benchmarks/eval_vp.py --load DIR [--set vp_threshold=0.12 ...]   # re-evaluate a saved set
+    python benchmarks/eval_vp.py --lens t265 --sensor realistic --encoding mono8 ...   # a real camera
 """
 from __future__ import annotations
 
@@ -43,6 +44,7 @@ from fisheye_camera.messages import set_stamp, stamp_ns
 from fisheye_camera.mount import R_BASE_CAM
 from fisheye_camera.ros import QOS
 from fisheye_camera.share import run_defaults
+from fisheye_render.camera_sim import ENCODINGS, CameraSettings, SimulatedCamera
 from fisheye_render.renderer import Renderer, render_with_retry
 from vp_attitude.node import VpAttitudeNode
 from vp_attitude.params import METHODS, VpParams
@@ -73,17 +75,21 @@ def flight_pose(
 
 
 def render_set(
-    scenes: list[str], frames: int, seed: int, model: FisheyeModel, save: Path | None, **pose_kw
+    scenes: list[str], frames: int, seed: int, camera: SimulatedCamera, save: Path | None, rate_sigma: float = 0.0,
+    **pose_kw
 ) -> list[dict]:
-    """Render `frames` poses per scene; returns frame records (with the image under 'rgb')."""
+    """Render `frames` poses per scene through the camera (lens, sensor; body rates of `rate_sigma`
+    rad/s per axis for the motion blur); returns frame records (with the image under 'rgb')."""
     records = []
+    model = camera.model
     for name in scenes:
         scene = load_scene(name)
         rng = np.random.default_rng([seed, len(records)])
-        with Renderer(scene, model) as renderer:
+        with Renderer(scene, camera.source) as renderer:
             for k in range(frames):
                 R_world_base, p = flight_pose(scene, rng, **pose_kw)
-                rgb, _ = render_with_retry(renderer, R_world_base, p)
+                render, _ = render_with_retry(renderer, R_world_base, p)
+                rgb = camera.develop(render, len(records), rate_sigma * rng.standard_normal(3))
                 rec = dict(
                     file=f"{scene.name}_{k:03d}.png",
                     scene=scene.name,
@@ -93,7 +99,7 @@ def render_set(
                     rgb=rgb,
                 )
                 if save is not None:
-                    cv2.imwrite(str(save / rec["file"]), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+                    cv2.imwrite(str(save / rec["file"]), rgb if rgb.ndim == 2 else cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
                 records.append(rec)
     if save is not None:
         frames = [{k: v for k, v in r.items() if k != "rgb"} for r in records]
@@ -108,7 +114,8 @@ def load_set(folder: Path) -> tuple[FisheyeModel, list[dict]]:
     info = meta["camera_info"]
     model = FisheyeModel.from_camera_info(info["width"], info["height"], info["k"], info["distortion_model"], info["d"])
     for rec in meta["frames"]:
-        rec["rgb"] = cv2.cvtColor(cv2.imread(str(folder / rec["file"])), cv2.COLOR_BGR2RGB)
+        image = cv2.imread(str(folder / rec["file"]), cv2.IMREAD_UNCHANGED)
+        rec["rgb"] = image if image.ndim == 2 else cv2.cvtColor(image, cv2.COLOR_BGR2RGB)
     return model, meta["frames"]
 
 
@@ -177,7 +184,10 @@ def odometry(R_cam_world: np.ndarray, error_rotvec: np.ndarray, sigma_rad: float
 
 
 def image_message(rgb: np.ndarray) -> Image:
-    msg = Image(height=rgb.shape[0], width=rgb.shape[1], encoding="rgb8", step=rgb.shape[1] * 3)
+    """rgb8, or mono8 for a (H, W) image."""
+    channels = 1 if rgb.ndim == 2 else 3
+    msg = Image(height=rgb.shape[0], width=rgb.shape[1], encoding="mono8" if channels == 1 else "rgb8",
+                step=rgb.shape[1] * channels)
     msg.header.frame_id = "fisheye_optical_frame"
     msg.data = np.ascontiguousarray(rgb).tobytes()
     return msg
@@ -247,7 +257,13 @@ def main() -> None:
     ap.add_argument("--scenes", default="two_corridors,straight_70m", help="comma-separated scene names or YAML paths")
     ap.add_argument("--frames", type=int, default=50, help="frames per scene")
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--size", nargs=2, type=int, default=[640, 480], metavar=("W", "H"), help="image size to render")
+    ap.add_argument("--size", nargs=2, type=int, default=[640, 480], metavar=("W", "H"),
+                    help="image size to render (the ideal lens)")
+    ap.add_argument("--lens", default="ideal", help="ideal, a lens profile or a calibration .yaml (run.yaml's lens)")
+    ap.add_argument("--sensor", default="clean", help="clean, realistic or a .yaml (run.yaml's sensor)")
+    ap.add_argument("--encoding", default="rgb8", choices=ENCODINGS)
+    ap.add_argument("--rate-sigma", type=float, default=0.2,
+                    help="body rates per axis for the sensor's motion blur, rad/s")
     ap.add_argument("--prior-noise-deg", type=float, default=1.0, help="/odom attitude white noise, sigma per axis")
     ap.add_argument("--prior-drift-deg-per-min", type=float, default=0.0, help="/odom attitude drift rate")
     ap.add_argument("--period-s", type=float, default=run_defaults()["vision_period_s"],
@@ -266,14 +282,16 @@ def main() -> None:
     if args.load is not None:
         model, records = load_set(args.load)
     else:
-        model = FisheyeModel.default(*args.size)
+        camera = SimulatedCamera(CameraSettings(args.lens, args.sensor, args.encoding, *args.size, seed=args.seed))
+        model = camera.model
         if args.save is not None:
             args.save.mkdir(parents=True, exist_ok=True)
         records = render_set(
-            args.scenes.split(","), args.frames, args.seed, model, args.save,
+            args.scenes.split(","), args.frames, args.seed, camera, args.save, args.rate_sigma,
             tilt_deg=args.tilt_deg, heights=tuple(args.heights),
         )
-    print(f"prior noise {args.prior_noise_deg} deg/axis, drift {args.prior_drift_deg_per_min} deg/min, "
+    print(f"lens {args.lens}, sensor {args.sensor}, {model.width}x{model.height} {args.encoding}; "
+          f"prior noise {args.prior_noise_deg} deg/axis, drift {args.prior_drift_deg_per_min} deg/min, "
           f"period {args.period_s} s, load {os.getloadavg()[0]:.1f}")
     print("| method | set | frames | failures | median deg | p99 deg | ms median |\n|---|---|---|---|---|---|---|")
     summaries = {m: summarise(m, run_node(records, model, {**overrides, "method": m}, args))

@@ -18,7 +18,8 @@ from ament_index_python.packages import get_packages_with_prefixes
 from corridor_world.scene import load_scene, scene_path
 from fisheye_camera.share import read_yaml
 
-OPTIONS = {"resolution": "--resolution", "duration": "--duration", "vision_period": "--vision-period"}
+OPTIONS = {"resolution": "--resolution", "duration": "--duration", "vision_period": "--vision-period",
+           "lens": "--lens", "sensor": "--sensor"}
 """Spec keys that are sim.sh options (their defaults are sim.sh's)."""
 KEYS = {"name", "scenes", "seeds", "params", "timeout_s", *OPTIONS}
 DEFAULT_TIMEOUT_S = 900.0

@@ -33,7 +33,7 @@ class Child:
 
 def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:
     """Each node's parameters for this run (its params file holds the rest), then --param.
-    The scene, the image size and the vision period are set here once and handed to every
+    The scene, the camera (size, lens, sensor) and the vision period are set here once and handed to every
     node that needs them."""
     sim = {"use_sim_time": "true"}
     scene, period = opts.scene_name, opts.vision_period_s
@@ -42,7 +42,8 @@ def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:
         "foxglove_node": {**sim, "scene": scene},
         "planner_node": {**sim, "scene": scene},
         "vp_attitude_node": {**sim},
-        "render_node": {**sim, "scene": scene, "vision_period_s": period, "width": opts.width, "height": opts.height},
+        "render_node": {**sim, "scene": scene, "vision_period_s": period, "width": opts.width, "height": opts.height,
+                        "lens": opts.lens, "sensor": opts.sensor, "sensor_seed": opts.seed},
         # Each node has its own executor here: the simulator may publish 10 periods per callback.
         # A new participant's endpoints take a while to match every reader (the recorder has 11)
         # on a busy machine: a longer settle before t_0 than in-process tests need.

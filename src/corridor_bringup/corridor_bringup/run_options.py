@@ -12,7 +12,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from corridor_world.scene import Scene, load_scene
+from fisheye_camera.lenses import IDEAL, load_lens, profile_names
 from fisheye_camera.share import run_defaults
+from fisheye_render.sensor import load_sensor
 
 NODES = (("recorder_node", "corridor_bringup"), ("planner_node", "setpoint_planner"),
          ("vp_attitude_node", "vp_attitude"), ("render_node", "fisheye_render"), ("dynamics_node", "quad_dynamics"))
@@ -48,6 +50,8 @@ class RunOptions:
     startup_timeout_s: float
     run_node: str
     foxglove: bool = False
+    lens: str = "ideal"
+    sensor: str = "clean"
 
     def nodes(self) -> tuple[tuple[str, str], ...]:
         """NODES, and with --foxglove the live view after the recorder."""
@@ -85,9 +89,28 @@ def _positive(value: float, option: str) -> float:
     return value
 
 
+def camera_size(lens: str, sensor: str, resolution: str | None) -> tuple[int, int]:
+    """The image size of the run's camera: --resolution for the ideal lens, a real lens's own
+    (--resolution must then be left out or agree). UsageError for an unusable lens or sensor."""
+    try:
+        load_sensor(sensor)
+    except ValueError as exc:
+        raise UsageError(f"--sensor: {' '.join(str(exc).split())}") from None
+    try:
+        model = None if lens == IDEAL else load_lens(lens).model
+    except ValueError as exc:
+        raise UsageError(f"--lens: {' '.join(str(exc).split())}") from None
+    if model is None:
+        return parse_resolution(resolution if resolution is not None else f"{run_defaults()['width']}x"
+                                f"{run_defaults()['height']}")
+    if resolution is not None and parse_resolution(resolution) != (model.width, model.height):
+        raise UsageError(f"--resolution {resolution}: the lens {lens} images {model.width}x{model.height}")
+    return model.width, model.height
+
+
 def check(args: argparse.Namespace) -> RunOptions:
     """The parsed command line as RunOptions, or UsageError naming the first bad value."""
-    width, height = parse_resolution(args.resolution)
+    width, height = camera_size(args.lens, args.sensor, args.resolution)
     if not 0 <= args.seed < 2**32:
         raise UsageError(f"--seed {args.seed}: must be in 0 .. 2^32 - 1")
     duration = _positive(args.duration, "--duration")
@@ -107,7 +130,7 @@ def check(args: argparse.Namespace) -> RunOptions:
     return RunOptions(scene_name=args.scene, scene=scene, seed=args.seed, duration_s=duration,
                       vision_period_s=period, width=width, height=height, out=Path(args.out), name=name,
                       params=parse_params(args.param), startup_timeout_s=args.startup_timeout,
-                      run_node=args.run_node, foxglove=args.foxglove)
+                      run_node=args.run_node, foxglove=args.foxglove, lens=args.lens, sensor=args.sensor)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -126,7 +149,11 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--duration", type=float, default=150.0, help="sim seconds at most, as the seed")
     p.add_argument("--vision-period", type=float, default=run["vision_period_s"],
                    help="sim seconds between vision instants")
-    p.add_argument("--resolution", default=f"{run['width']}x{run['height']}", help="fisheye image WxH, W >= H")
+    p.add_argument("--resolution", default=None,
+                   help=f"fisheye image WxH, W >= H, of the ideal lens (default {run['width']}x{run['height']})")
+    p.add_argument("--lens", default=run["lens"],
+                   help=f"ideal, a lens profile ({', '.join(profile_names())}) or a calibration .yaml")
+    p.add_argument("--sensor", default=run["sensor"], help="clean, realistic, or a .yaml of the sensor's values")
     p.add_argument("--out", default="bags", help="folder of the run folders")
     p.add_argument("--name", default="", help="run folder name; empty: <date>-<time>_<scene>_seed<N>")
     p.add_argument("--param", action="append", default=[], metavar="NODE:NAME:=VALUE",

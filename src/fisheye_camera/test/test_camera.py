@@ -65,7 +65,7 @@ def test_camera_info_fields_round_trip():
     assert back == m
     with pytest.raises(ValueError):
         FisheyeModel.from_camera_info(320, 240, info["k"], "plumb_bob", info["d"])
-    with pytest.raises(ValueError):
-        FisheyeModel.from_camera_info(320, 240, info["k"], "equidistant", [0.1, 0, 0, 0])
+    with pytest.raises(ValueError, match="non-monotonic"):
+        FisheyeModel.from_camera_info(320, 240, info["k"], "equidistant", [-0.5, 0, 0, 0])
     cal = m.calibration_yaml()
     assert cal["image_width"] == 320 and cal["camera_matrix"]["data"] == info["k"]

@@ -1,6 +1,8 @@
 render_node:
   ros__parameters:
-    fov_deg: 185.0
+    fov_deg: 185.0                # field of the ideal lens (run.yaml lens: ideal)
+    encoding: rgb8                # rgb8, or mono8 as real fisheye drivers publish
+    sensor_seed: 0                # seed of the sensor's noise (per frame: seed and stamp)
     quality: 9                    # POV-Ray +Q
     antialias: false
     antialias_threshold: 0.3      # POV-Ray +A threshold when antialias is true

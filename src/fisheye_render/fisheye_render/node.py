@@ -13,10 +13,10 @@ from sensor_msgs.msg import CameraInfo, Image
 
 from corridor_world.scene import load_scene
 from fisheye_camera import contract
-from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.mount import CAMERA_FRAME
 from fisheye_camera.ros import QOS, declare_from_yaml, spin
 
+from .camera_sim import CameraSettings, SimulatedCamera
 from .frames import FrameRenderer, FrameResult
 from .renderer import PovrayMissing, Renderer, RenderQuality
 
@@ -28,18 +28,23 @@ class RenderNode(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__(NODE_NAME, **kwargs)
-        p = declare_from_yaml(self, "fisheye_render", run=("scene", "width", "height", "vision_period_s"))
-        self.model = FisheyeModel.default(p["width"], p["height"], p["fov_deg"])
+        p = declare_from_yaml(self, "fisheye_render",
+                              run=("scene", "width", "height", "vision_period_s", "lens", "sensor"))
+        self.camera = SimulatedCamera(CameraSettings(p["lens"], p["sensor"], p["encoding"], p["width"], p["height"],
+                                                     p["fov_deg"], p["sensor_seed"]))
+        self.model = self.camera.model
         quality = RenderQuality(p["quality"], p["antialias"], p["antialias_threshold"], p["threads"])
-        renderer = Renderer(load_scene(p["scene"]), self.model, quality, p["render_timeout_s"], p["povray_executable"])
-        self.frames = FrameRenderer(renderer, p["vision_period_s"])
+        renderer = Renderer(load_scene(p["scene"]), self.camera.source, quality, p["render_timeout_s"],
+                            p["povray_executable"])
+        self.frames = FrameRenderer(renderer, p["vision_period_s"], self.camera)
         self.info = CameraInfo(**self.model.camera_info_fields())
         self.info.header.frame_id = CAMERA_FRAME
         self.image_pub = self.create_publisher(Image, contract.IMAGE, QOS)
         self.info_pub = self.create_publisher(CameraInfo, contract.CAMERA_INFO, QOS)
         self.diag_pub = self.create_publisher(DiagnosticArray, contract.DIAGNOSTICS, QOS)
         self.create_subscription(Odometry, contract.GROUND_TRUTH, self.on_odom, QOS, raw=True)
-        self.get_logger().info(f"rendering scene {p['scene']!r} at {p['width']}x{p['height']}, "
+        self.get_logger().info(f"rendering scene {p['scene']!r} at {self.model.width}x{self.model.height} "
+                               f"({p['encoding']}), lens {p['lens']}, sensor {p['sensor']}, "
                                f"vision period {p['vision_period_s']} s")
 
     def on_odom(self, raw: bytes) -> None:
@@ -48,8 +53,8 @@ class RenderNode(Node):
         if not self.frames.wants(stamp_ns):
             return
         msg = deserialize_message(raw, Odometry)
-        pos, q = msg.pose.pose.position, msg.pose.pose.orientation
-        result = self.frames.render(stamp_ns, (pos.x, pos.y, pos.z), (q.x, q.y, q.z, q.w))
+        pos, q, w = msg.pose.pose.position, msg.pose.pose.orientation, msg.twist.twist.angular
+        result = self.frames.render(stamp_ns, (pos.x, pos.y, pos.z), (q.x, q.y, q.z, q.w), (w.x, w.y, w.z))
         if result.image is not None:
             self.publish_frame(msg, result)
         else:
@@ -57,8 +62,9 @@ class RenderNode(Node):
         self.publish_diagnostics(msg, result)
 
     def publish_frame(self, odom: Odometry, result: FrameResult) -> None:
-        image = Image(height=self.model.height, width=self.model.width, encoding="rgb8", is_bigendian=0,
-                      step=3 * self.model.width, data=result.image.tobytes())
+        channels = self.camera.channels
+        image = Image(height=self.model.height, width=self.model.width, encoding=self.camera.settings.encoding,
+                      is_bigendian=0, step=channels * self.model.width, data=result.image.tobytes())
         image.header.stamp, image.header.frame_id = odom.header.stamp, CAMERA_FRAME
         self.info.header.stamp = odom.header.stamp
         self.image_pub.publish(image)
@@ -74,6 +80,7 @@ class RenderNode(Node):
             values=[
                 KeyValue(key="render_wall_s", value=f"{result.render_wall_s:.4f}"),
                 KeyValue(key="trace_s", value=f"{result.trace_s:.4f}"),
+                KeyValue(key="develop_s", value=f"{result.develop_s:.4f}"),
                 KeyValue(key="frames_rendered", value=str(self.frames.frames_rendered)),
                 KeyValue(key="render_failures", value=str(self.frames.render_failures)),
                 KeyValue(key="render_retries", value=str(self.frames.render_retries)),

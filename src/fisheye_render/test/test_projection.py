@@ -67,6 +67,6 @@ def test_markers_match_camera_info_within_half_a_pixel(tmp_path):
     assert beyond_90.sum() == 8
     assert err.max() < 0.5, f"max marker error {err.max():.3f} px"
     assert err[beyond_90].max() < 0.5
-    centred = FisheyeModel(model.width, model.height, model.f, model.width / 2.0, model.height / 2.0)
+    centred = FisheyeModel.ideal(model.width, model.height, model.f, model.width / 2.0, model.height / 2.0)
     err_centred = np.linalg.norm(found[:, None, :] - centred.project(rays)[None], axis=-1).min(axis=0)
     assert err_centred.max() > 0.5, "POV-Ray's centre is ((W-1)/2, (H-1)/2), not (W/2, H/2)"

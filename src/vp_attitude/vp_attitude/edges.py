@@ -1,10 +1,11 @@
 """Stage 1: edge pixels on the unit sphere (seed §3.1).
 
 Canny on the grey image inside the image circle, minus a margin at the rim (the rim
-is itself a great circle whose normal is the optical axis); only the circle's bounding
+is itself a great circle whose normal is the optical axis), and inside the field the lens
+lights (a real lens's black surround may begin inside the image circle); only the circle's bounding
 box is processed, the fisheye sees nothing outside it. Edge pixels are grouped
-in 8-connected components and lifted to unit rays with the equidistant model
-(theta = r / f); each pixel also gets the normal of the great circle its gradient
+in 8-connected components and lifted to unit rays with the camera's model (a table made
+once per CameraInfo); each pixel also gets the normal of the great circle its gradient
 suggests (the seed's use of the Canny gradient for robustness).
 """
 from __future__ import annotations
@@ -41,10 +42,11 @@ are those of the whole image."""
 @lru_cache(maxsize=8)
 def circle_box(model: FisheyeModel) -> tuple[slice, slice]:
     """Rows and columns of the image circle's bounding box widened by BOX_PAD_PX, within the image."""
-    radius = min(model.width, model.height) / 2.0 + BOX_PAD_PX
+    ru = model.rho_max * model.fx + BOX_PAD_PX
+    rv = model.rho_max * model.fy + BOX_PAD_PX
     return (
-        slice(max(0, math.floor(model.cy - radius)), min(model.height, math.ceil(model.cy + radius) + 1)),
-        slice(max(0, math.floor(model.cx - radius)), min(model.width, math.ceil(model.cx + radius) + 1)),
+        slice(max(0, math.floor(model.cy - rv)), min(model.height, math.ceil(model.cy + rv) + 1)),
+        slice(max(0, math.floor(model.cx - ru)), min(model.width, math.ceil(model.cx + ru) + 1)),
     )
 
 
@@ -70,11 +72,50 @@ def _ray_table(model: FisheyeModel) -> np.ndarray:
 
 @lru_cache(maxsize=32)
 def rim_mask(model: FisheyeModel, margin_px: float) -> np.ndarray:
-    """uint8 mask over circle_box, 255 strictly inside the image circle shrunk by margin_px."""
+    """uint8 mask over circle_box, 255 strictly inside the image circle shrunk by margin_px (FisheyeModel.in_circle)."""
     rows, cols = circle_box(model)
-    u, v = _box_pixels(model).T
-    radius = min(model.width, model.height) / 2.0 - margin_px
-    inside = np.hypot(u - model.cx, v - model.cy) < radius
+    inside = model.in_circle(_box_pixels(model), margin_px)
+    return np.where(inside, 255, 0).astype(np.uint8).reshape(rows.stop - rows.start, cols.stop - cols.start)
+
+
+RING_STRIDE = 4
+"""The lit field's ring profile samples every RING_STRIDE-th row and column of the circle's box."""
+
+
+@lru_cache(maxsize=8)
+def _rings(model: FisheyeModel) -> tuple[np.ndarray, int]:
+    """Ring index floor(theta_d * f_min) of the sampled box pixels inside the image circle (-1
+    outside), and the number of rings."""
+    rows, cols = circle_box(model)
+    v, u = np.mgrid[rows, cols][:, ::RING_STRIDE, ::RING_STRIDE]
+    pixels = np.column_stack([u.ravel(), v.ravel()]).astype(float)
+    ring = np.floor(model.normalized_radius(pixels) * model.f_min).astype(np.int64)
+    ring[~model.in_circle(pixels)] = -1
+    return ring.reshape(u.shape), int(ring.max()) + 1
+
+
+def lit_rings(gray_box: np.ndarray, model: FisheyeModel, dark_level: float) -> int:
+    """Rings of the image circle (1 px of theta_d * f_min wide, counted from the centre) up to the
+    last one whose mean grey reaches ``dark_level``: a lens whose field ends inside the image
+    circle leaves a black surround (no light), whose rim is no edge of the scene."""
+    ring, count = _rings(model)
+    sample = gray_box[::RING_STRIDE, ::RING_STRIDE]
+    inside = ring >= 0
+    idx = ring[inside]
+    sums = np.bincount(idx, weights=sample[inside], minlength=count)
+    counts = np.bincount(idx, minlength=count)
+    lit = np.flatnonzero(sums >= dark_level * np.maximum(counts, 1))
+    return int(lit[-1]) + 1 if len(lit) else 0
+
+
+@lru_cache(maxsize=32)
+def lit_mask(model: FisheyeModel, margin_px: float, rings: int) -> np.ndarray:
+    """rim_mask of the field lit up to ``rings`` (lit_rings): the whole circle's when all are lit."""
+    if rings >= _rings(model)[1]:
+        return rim_mask(model, margin_px)
+    rows, cols = circle_box(model)
+    pixels = _box_pixels(model)
+    inside = model.normalized_radius(pixels) * model.f_min < rings - margin_px
     return np.where(inside, 255, 0).astype(np.uint8).reshape(rows.stop - rows.start, cols.stop - cols.start)
 
 
@@ -106,7 +147,7 @@ def detect_edges(gray: np.ndarray, model: FisheyeModel, params: VpParams) -> Edg
     if params.blur_kernel > 1:
         k = params.blur_kernel | 1
         gray = cv2.GaussianBlur(gray, (k, k), 0)
-    mask = rim_mask(model, params.rim_margin_px)
+    mask = lit_mask(model, params.rim_margin_px, lit_rings(gray, model, params.min_image_level / 2.0))
     scale = min(1.0, bright_level(gray, mask) / params.canny_reference_level)
     dx = cv2.Sobel(gray, cv2.CV_16S, 1, 0, ksize=3)
     dy = cv2.Sobel(gray, cv2.CV_16S, 0, 1, ksize=3)
