@@ -51,7 +51,8 @@ class FisheyeModel:
             return f"image size must be positive, got {self.width}x{self.height}"
         values = (self.fx, self.fy, self.cx, self.cy, *self.d)
         if not all(math.isfinite(v) for v in values):
-            return f"K and D must be finite, got fx {self.fx}, fy {self.fy}, cx {self.cx}, cy {self.cy}, D {list(self.d)}"
+            return (f"K and D must be finite, got fx {self.fx}, fy {self.fy}, cx {self.cx}, cy {self.cy}, "
+                    f"D {list(self.d)}")
         if self.fx <= 0.0 or self.fy <= 0.0:
             return f"focal lengths must be positive, got fx {self.fx}, fy {self.fy}"
         if self.rho_max <= 0.0:

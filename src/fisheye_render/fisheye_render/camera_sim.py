@@ -73,6 +73,7 @@ class SimulatedCamera:
         elif self.settings.lens != IDEAL:
             image = self.warp.apply(image)
         if self.sensor is not None:
-            image = self.sensor.expose(image, self.warp.theta, self.warp.inside, frame_rng(self.settings.seed, stamp_ns))
+            rng = frame_rng(self.settings.seed, stamp_ns)
+            image = self.sensor.expose(image, self.warp.theta, self.warp.inside, rng)
         self.last_develop_s = time.perf_counter() - start
         return image

@@ -60,23 +60,27 @@ class SensorModel:
         """V(theta), 1 on the optical axis."""
         return np.cos(theta / 2.0) ** self.vignetting_power
 
+    def exposure(self, signal: np.ndarray, inside: np.ndarray) -> float:
+        """The auto-exposure's factor on the linear ``signal``: its mean over ``inside`` to ae_target."""
+        mean = float(signal[inside].mean()) if inside.any() else 0.0
+        return self.ae_max if mean <= 0.0 else min(self.ae_max, max(self.ae_min, self.ae_target / mean))
+
+    def read_out(self, electrons: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+        """Linear DN (float32, 255 at the full well) of the collected ``electrons``, with shot and read noise."""
+        electrons = electrons + np.sqrt(electrons) * rng.standard_normal(electrons.shape, dtype=np.float32)
+        dn = electrons * np.float32(255.0 / self.full_well_e)
+        return dn + rng.standard_normal(dn.shape, dtype=np.float32) * np.float32(self.read_noise_dn)
+
     def expose(self, image: np.ndarray, theta: np.ndarray, inside: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         """The 8-bit image the sensor reads out of ``image`` (uint8, (H, W) or (H, W, C)); ``theta``
         (H, W) each pixel's ray angle, ``inside`` the pixels the lens lights."""
         linear = (image.astype(np.float32) * np.float32(1.0 / 255.0)) ** np.float32(GAMMA)
         gain = self.vignetting(theta).astype(np.float32)
-        if image.ndim == 3:
-            gain = gain[:, :, None]
-        signal = linear * gain
-        mean = float(signal[inside].mean()) if inside.any() else 0.0
-        exposure = self.ae_max if mean <= 0.0 else min(self.ae_max, max(self.ae_min, self.ae_target / mean))
-        electrons = signal * np.float32(exposure * self.full_well_e)
-        noise = rng.standard_normal(electrons.shape, dtype=np.float32)
-        electrons += np.sqrt(electrons) * noise
-        dn = electrons * np.float32(255.0 / self.full_well_e)
-        dn += rng.standard_normal(dn.shape, dtype=np.float32) * np.float32(self.read_noise_dn)
-        out = 255.0 * np.clip(dn * np.float32(1.0 / 255.0), 0.0, 1.0) ** np.float32(1.0 / GAMMA)
-        out = np.rint(out).astype(np.uint8)
+        signal = linear * (gain[:, :, None] if image.ndim == 3 else gain)
+        electrons = signal * np.float32(self.exposure(signal, inside) * self.full_well_e)
+        dn = self.read_out(electrons, rng)
+        out = np.rint(255.0 * np.clip(dn * np.float32(1.0 / 255.0), 0.0, 1.0) ** np.float32(1.0 / GAMMA))
+        out = out.astype(np.uint8)
         out[~inside] = 0
         return out
 

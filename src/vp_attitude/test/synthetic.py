@@ -47,5 +47,5 @@ def render_lines(
             if visible[run[0]] and len(run) > 1:
                 cv2.polylines(img, [np.round(px[run] * 16).astype(np.int32)], False, 60, 2, cv2.LINE_AA, shift=4)
     v, u = np.mgrid[0 : model.height, 0 : model.width]
-    img[np.hypot(u - model.cx, v - model.cy) > min(model.width, model.height) / 2.0] = 0
+    img[~model.in_circle(np.column_stack([u.ravel(), v.ravel()])).reshape(img.shape)] = 0
     return img

@@ -16,6 +16,7 @@ from sensor_msgs.msg import CameraInfo, Image
 from synthetic import camera_rotation, corridor_segments, render_lines
 
 from fisheye_camera.camera import FisheyeModel
+from fisheye_camera.lenses import load_lens
 from fisheye_camera.mount import R_BASE_CAM
 from fisheye_camera.ros import QOS
 from vp_attitude.node import VpAttitudeNode
@@ -99,8 +100,8 @@ class Harness:
         rclpy.shutdown(context=self.ctx)
 
 
-def camera_info(stamp) -> CameraInfo:
-    f = MODEL.camera_info_fields()
+def camera_info(stamp, model: FisheyeModel = MODEL) -> CameraInfo:
+    f = model.camera_info_fields()
     msg = CameraInfo(width=f["width"], height=f["height"], distortion_model=f["distortion_model"])
     msg.d, msg.k, msg.r, msg.p = f["d"], f["k"], f["r"], f["p"]
     msg.header.stamp, msg.header.frame_id = stamp, "fisheye_optical_frame"
@@ -167,6 +168,18 @@ def test_accepted_frame_pose_and_covariance_before_status(harness: Harness) -> N
     assert float(values["ms"]) > 0.0 and 0.0 <= float(values["jump_chi2"]) < 16.27
 
 
+def test_a_t265_camera_info_and_its_mono8_image_are_accepted(harness: Harness) -> None:
+    """A real fisheye's calibration (fx != fy, off-centre principal point, D != 0) at 848x800."""
+    t265 = load_lens("t265").model
+    gray = render_lines(t265, R_TRUE, np.array([10.0, 0.3, 1.5]), corridor_segments())
+    got = harness.frame(1, image_msg(gray), info=camera_info(None, t265))
+    assert [k for k, _ in got] == ["pose", "pose_cov", "status"]
+    o = got[0][1].pose.orientation
+    assert rotation_angle_deg(Rotation.from_quat([o.x, o.y, o.z, o.w]).as_matrix(), R_TRUE) < 0.2
+    _, message, values = status_of(got)
+    assert message == "accepted" and int(values["planes"]) > 50
+
+
 def bad_camera_info(case: str) -> CameraInfo:
     """The contract's CameraInfo with one malformed field."""
     msg = camera_info(None)
@@ -180,6 +193,8 @@ def bad_camera_info(case: str) -> CameraInfo:
         msg.k = [float("nan")] + list(msg.k[1:])
     elif case == "distortion_model":
         msg.distortion_model = "plumb_bob"
+    elif case == "non_monotonic":
+        msg.d = [-0.4, 0.0, 0.0, 0.0]
     return msg
 
 
@@ -203,7 +218,7 @@ def bad_image(case: str) -> Image:
     [("no_info", "no_camera_info"), ("size", "size_mismatch"), ("black", "black_image")]
     + [(f"image_{c}", "bad_image") for c in ("encoding", "zero_size", "step", "buffer")]
     + [(f"info_{c}", "bad_camera_info")
-       for c in ("zero_size", "zero_k", "negative_focal", "nan_k", "distortion_model")],
+       for c in ("zero_size", "zero_k", "negative_focal", "nan_k", "distortion_model", "non_monotonic")],
 )
 def test_bad_input_warns_publishes_no_pose_and_keeps_running(harness: Harness, case: str, reason: str) -> None:
     info: CameraInfo | bool = case != "no_info"

@@ -1,6 +1,7 @@
 """tune: re-run the estimator on a recorded flight for a grid of parameter values (seed §5.2).
 
     tune BAG [--set NAME=V1,V2,...]... [--json PATH] [--plot PATH.png] [--jobs N]
+         [--image-topic T] [--camera-info-topic T] [--odom-topic T] [--ground-truth-topic T]
 
 Reads the bag directly (rosbags) and scores every setting against the ground truth recorded
 in the same bag (/ground_truth/odom at the image stamp, composed with the camera mount).
@@ -31,6 +32,7 @@ from rosbags.highlevel import AnyReader, AnyReaderError
 from rosbags.rosbag2 import ReaderError
 from rosbags.typesys import Stores, get_typestore
 
+from fisheye_camera import contract
 from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.messages import image_array, stamp_ns
 from fisheye_camera.mount import R_cam_world
@@ -44,7 +46,20 @@ from .uncertainty import isotropic, odom_attitude_covariance
 
 DEFAULT_GRID = {"vp_threshold": [0.0005, 0.05, 0.1, 0.15, 0.22, 0.3, 0.6]}
 FAILURE_DEG = 5.0
-TOPICS = ("/fisheye/image_raw", "/fisheye/camera_info", "/odom", "/ground_truth/odom")
+
+
+@dataclass(frozen=True)
+class Topics:
+    """The bag's topics the tuner reads: the contract's, or a real camera driver's
+    (``--image-topic /camera/fisheye1/image_raw`` ...)."""
+
+    image: str = contract.IMAGE
+    camera_info: str = contract.CAMERA_INFO
+    odom: str = contract.ODOM
+    ground_truth: str = contract.GROUND_TRUTH
+
+    def all(self) -> tuple[str, ...]:
+        return (self.image, self.camera_info, self.odom, self.ground_truth)
 
 
 class BagError(ValueError):
@@ -75,28 +90,33 @@ def _image(msg) -> np.ndarray:
         raise BagError(f"image stamped {stamp_ns(msg.header.stamp)} ns: {exc}") from None
 
 
-def load_frames(bag: Path) -> list[Frame]:
-    """Every image of the bag that has CameraInfo and ground truth at its stamp, in order."""
+def load_frames(bag: Path, topics: Topics = Topics()) -> list[Frame]:
+    """Every image of the bag that has CameraInfo and ground truth at its stamp, in order. A bag
+    without odometry gives frames without a prior input (the node's fallback, INTERFACES.md)."""
     bag = Path(bag)
     if not (bag / "metadata.yaml").is_file():
         raise BagError(f"{bag}: not a bag (no metadata.yaml)")
     images, infos, odom, truth = [], {}, {}, {}
     try:
         with AnyReader([bag], default_typestore=get_typestore(Stores.ROS2_JAZZY)) as reader:
-            conns = [c for c in reader.connections if c.topic in TOPICS]
-            counts = {t: sum(c.msgcount for c in conns if c.topic == t) for t in TOPICS}
-            for topic, what in (("/fisheye/image_raw", "images"), ("/ground_truth/odom", "ground truth"),
-                                ("/fisheye/camera_info", "camera info")):
+            conns = [c for c in reader.connections if c.topic in topics.all()]
+            counts = {t: sum(c.msgcount for c in conns if c.topic == t) for t in topics.all()}
+            for topic, what in ((topics.image, "images"), (topics.ground_truth, "ground truth"),
+                                (topics.camera_info, "camera info")):
                 if not counts[topic]:
                     raise BagError(f"{bag}: no {topic} messages ({what} are needed to tune)")
             for conn, _, raw in reader.messages(connections=conns):
                 msg = reader.deserialize(raw, conn.msgtype)
                 t = stamp_ns(msg.header.stamp)
-                if conn.topic == "/fisheye/image_raw":
+                if conn.topic == topics.image:
                     images.append((t, _image(msg)))
-                elif conn.topic == "/fisheye/camera_info":
-                    infos[t] = FisheyeModel.from_camera_info(msg.width, msg.height, msg.k, msg.distortion_model, msg.d)
-                elif conn.topic == "/odom":
+                elif conn.topic == topics.camera_info:
+                    try:
+                        infos[t] = FisheyeModel.from_camera_info(msg.width, msg.height, msg.k,
+                                                                 msg.distortion_model, msg.d)
+                    except ValueError as exc:
+                        raise BagError(f"{bag}: CameraInfo stamped {t} ns: {exc}") from None
+                elif conn.topic == topics.odom:
                     odom[t] = _attitude(msg)
                 else:
                     truth[t] = _attitude(msg).R_cam_world
@@ -110,7 +130,7 @@ def load_frames(bag: Path) -> list[Frame]:
         before = odom_stamps[odom_stamps <= t]
         frames.append(Frame(t, image, infos[t], odom[before[-1]] if len(before) else None, truth[t]))
     if not frames:
-        raise BagError(f"{bag}: no image has CameraInfo and /ground_truth/odom at its stamp")
+        raise BagError(f"{bag}: no image has CameraInfo and {topics.ground_truth} at its stamp")
     return frames
 
 
@@ -269,11 +289,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", type=Path)
     parser.add_argument("--plot", type=Path)
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    for field in dataclasses.fields(Topics):
+        parser.add_argument(f"--{field.name.replace('_', '-')}-topic", dest=field.name, default=field.default,
+                            help="the bag's topic of this stream (a real camera driver's names)")
     args = parser.parse_args(argv)
     try:
         settings = parse_set(args.set) if args.set else DEFAULT_GRID
         base = VpParams.load(args.params)
-        frames = load_frames(args.bag)
+        frames = load_frames(args.bag, Topics(*(getattr(args, f.name) for f in dataclasses.fields(Topics))))
     except (ValueError, OSError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 1
