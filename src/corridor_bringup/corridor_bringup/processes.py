@@ -13,7 +13,10 @@ from pathlib import Path
 from corridor_bringup.monitor import MonitorNode
 from corridor_bringup.run_options import RunOptions
 from fisheye_camera.contract import CAMERA_INFO, GROUND_TRUTH, IMAGE, ODOM, SETPOINT, VP_STATUS
-from fisheye_camera.share import share_dir
+from fisheye_camera.lenses import IDEAL, load_lens
+from fisheye_camera.ros import yaml_defaults
+from fisheye_camera.share import run_defaults, share_dir
+from fisheye_render.lens_warp import source_model
 
 SETTLE_S = 1.0
 """After the simulator stops: time for what is in flight to arrive (a node that exits drops
@@ -29,6 +32,18 @@ class Child:
     name: str
     proc: subprocess.Popen
     log: Path
+
+
+def lockstep_timeout_s(opts: RunOptions) -> float:
+    """dynamics_node's ``lockstep_timeout_s`` (set for the default 640x480 render) scaled by the
+    pixels POV-Ray renders for this run's camera, never below it: a real lens's render is larger."""
+    run, base = run_defaults(), float(yaml_defaults("quad_dynamics", "dynamics_node")["lockstep_timeout_s"])
+    if opts.lens == IDEAL:
+        pixels = opts.width * opts.height
+    else:
+        source = source_model(load_lens(opts.lens))
+        pixels = source.width * source.height
+    return base * max(1.0, pixels / (run["width"] * run["height"]))
 
 
 def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:
@@ -48,7 +63,8 @@ def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:
         # A new participant's endpoints take a while to match every reader (the recorder has 11)
         # on a busy machine: a longer settle before t_0 than in-process tests need.
         "dynamics_node": {"scene": scene, "vision_period_s": period, "seed": opts.seed,
-                          "max_periods_per_callback": 10, "startup_settle_s": 3.0},
+                          "max_periods_per_callback": 10, "startup_settle_s": 3.0,
+                          "lockstep_timeout_s": round(lockstep_timeout_s(opts), 3)},
     }
     for exe, extra in opts.params.items():
         values[exe].update(extra)

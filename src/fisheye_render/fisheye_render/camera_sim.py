@@ -54,6 +54,7 @@ class SimulatedCamera:
         else:
             self.warp = LensWarp(lens)
             self.source = self.warp.source
+        self.vignette = None if self.sensor is None else self.sensor.vignetting(self.warp.theta).astype(np.float32)
         self.last_develop_s = 0.0
 
     @property
@@ -74,6 +75,6 @@ class SimulatedCamera:
             image = self.warp.apply(image)
         if self.sensor is not None:
             rng = frame_rng(self.settings.seed, stamp_ns)
-            image = self.sensor.expose(image, self.warp.theta, self.warp.inside, rng)
+            image = self.sensor.expose(image, self.vignette, self.warp.inside, rng)
         self.last_develop_s = time.perf_counter() - start
         return image

@@ -46,6 +46,7 @@ class LensWarp:
         self.inside = (theta <= math.radians(lens.field_deg / 2.0)).reshape(m.height, m.width)
         self.theta = theta.reshape(m.height, m.width).astype(np.float32)
         self.map_u, self.map_v = self._maps(self.rays)
+        self._jac: np.ndarray | None = None
 
     def _maps(self, rays: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """float32 source coordinates of each lens pixel's ray; -1 (black) beyond the field."""
@@ -58,11 +59,29 @@ class LensWarp:
         """The lens's image of one source render (any channels, uint8)."""
         return cv2.remap(source_image, self.map_u, self.map_v, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT)
 
-    def apply_rotated(self, source_image: np.ndarray, rotations: np.ndarray) -> np.ndarray:
-        """The mean of the lens's images with the camera turned by each (K, 3, 3) rotation
-        R_cam0_cam (the camera's attitude during the exposure against its mid-exposure one)."""
+    def apply_rotated(self, source_image: np.ndarray, rotvecs: np.ndarray) -> np.ndarray:
+        """The mean of the lens's images with the camera turned by each (K, 3) small rotation
+        vector (the camera's attitude during the exposure against its mid-exposure one, camera
+        frame). Each view's map is the map plus its first-order change with the rotation (`_jacobian`)."""
+        jac = self._jacobian()
         total = np.zeros((self.lens.model.height, self.lens.model.width, *source_image.shape[2:]), np.float32)
-        for R in rotations:
-            mu, mv = self._maps(self.rays @ R.T.astype(np.float32))
+        for w in rotvecs.astype(np.float32):
+            mu = self.map_u + jac[0] @ w
+            mv = self.map_v + jac[1] @ w
             total += cv2.remap(source_image, mu, mv, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT)
-        return np.clip(np.rint(total / len(rotations)), 0, 255).astype(np.uint8)
+        return np.clip(np.rint(total / len(rotvecs)), 0, 255).astype(np.uint8)
+
+    def _jacobian(self) -> np.ndarray:
+        """(2, H, W, 3) float32 d(source u, v) / d(rotation vector) of each lens pixel's map, by central
+        differences over 1 mrad (made once)."""
+        if self._jac is None:
+            m, h = self.lens.model, 1e-3
+            rays = self.rays.astype(float)
+            jac = np.zeros((2, m.height * m.width, 3), np.float32)
+            for i, axis in enumerate(np.eye(3)):
+                plus = self.source.project(rays + h * np.cross(axis, rays))
+                minus = self.source.project(rays - h * np.cross(axis, rays))
+                jac[:, :, i] = ((plus - minus) / (2 * h)).T
+            jac[:, ~self.inside.ravel()] = 0.0
+            self._jac = jac.reshape(2, m.height, m.width, 3)
+        return self._jac

@@ -11,7 +11,7 @@ the sRGB transfer curve POV-Ray 3.7 writes (approximated by the power 2.2). Then
 3. shot noise: electrons e = signal * full_well, plus sqrt(e) * N(0, 1) (the normal limit of the
    Poisson law, exact to well under a DN above ten electrons);
 4. read noise: N(0, read_noise_dn^2) in DN of the linear 8-bit scale;
-5. the 8-bit output: encoded back with the power 1/2.2, rounded and clipped to 0..255.
+5. the 8-bit output: encoded back with the power 1/2.2 (a table in 1/256 DN steps), clipped to 0..255.
 
 Motion blur is the camera's rotation over ``exposure_s`` at the body rates (sub-frame views of the
 one render, averaged: ``lens_warp.LensWarp.apply_rotated``); the translation's blur is neglected
@@ -22,11 +22,17 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from fisheye_camera.share import read_yaml
 
 GAMMA = 2.2
+ENCODE_STEPS_PER_DN = 256
+"""Resolution of the 8-bit encoding's table, in linear DN (finer than the read noise)."""
+DECODE = ((np.arange(256) / 255.0) ** GAMMA).astype(np.float32)
+"""8-bit value -> linear light (0..1)."""
+ENCODE = np.rint(255.0 * (np.arange(255 * ENCODE_STEPS_PER_DN + 1) / (255.0 * ENCODE_STEPS_PER_DN))
+                 ** (1.0 / GAMMA)).astype(np.uint8)
+"""Linear DN in steps of 1 / ENCODE_STEPS_PER_DN -> 8-bit value."""
 
 
 @dataclass(frozen=True)
@@ -71,27 +77,26 @@ class SensorModel:
         dn = electrons * np.float32(255.0 / self.full_well_e)
         return dn + rng.standard_normal(dn.shape, dtype=np.float32) * np.float32(self.read_noise_dn)
 
-    def expose(self, image: np.ndarray, theta: np.ndarray, inside: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-        """The 8-bit image the sensor reads out of ``image`` (uint8, (H, W) or (H, W, C)); ``theta``
-        (H, W) each pixel's ray angle, ``inside`` the pixels the lens lights."""
-        linear = (image.astype(np.float32) * np.float32(1.0 / 255.0)) ** np.float32(GAMMA)
-        gain = self.vignetting(theta).astype(np.float32)
-        signal = linear * (gain[:, :, None] if image.ndim == 3 else gain)
+    def expose(self, image: np.ndarray, vignette: np.ndarray, inside: np.ndarray,
+               rng: np.random.Generator) -> np.ndarray:
+        """The 8-bit image the sensor reads out of ``image`` (uint8, (H, W) or (H, W, C));
+        ``vignette`` (H, W) float32 its `vignetting` at each pixel's ray, ``inside`` the pixels the
+        lens lights."""
+        signal = DECODE.take(image) * (vignette[:, :, None] if image.ndim == 3 else vignette)
         electrons = signal * np.float32(self.exposure(signal, inside) * self.full_well_e)
-        dn = self.read_out(electrons, rng)
-        out = np.rint(255.0 * np.clip(dn * np.float32(1.0 / 255.0), 0.0, 1.0) ** np.float32(1.0 / GAMMA))
-        out = out.astype(np.uint8)
+        steps = self.read_out(electrons, rng) * np.float32(ENCODE_STEPS_PER_DN)
+        out = ENCODE.take(np.clip(steps, 0, len(ENCODE) - 1).astype(np.int32))
         out[~inside] = 0
         return out
 
     def blur_rotations(self, omega_cam: np.ndarray, f_px: float) -> np.ndarray | None:
-        """(K, 3, 3) R_cam0_cam over the exposure at body rate ``omega_cam`` (rad/s, camera frame),
-        or None when the image would move less than ``blur_min_px``."""
+        """(K, 3) rotation vectors of the camera over the exposure against mid-exposure at body rate
+        ``omega_cam`` (rad/s, camera frame), or None when the image would move less than ``blur_min_px``."""
         angle = float(np.linalg.norm(omega_cam)) * self.exposure_s
         if angle * f_px < self.blur_min_px:
             return None
         times = (np.arange(self.blur_samples) + 0.5) / self.blur_samples - 0.5
-        return Rotation.from_rotvec(np.outer(times * self.exposure_s, omega_cam)).as_matrix()
+        return np.outer(times * self.exposure_s, omega_cam)
 
 
 CLEAN = "clean"

@@ -31,24 +31,24 @@ def test_vignetting_is_one_on_axis_and_a_quarter_at_90_degrees():
 
 
 def test_auto_exposure_follows_the_scene_brightness():
-    theta = np.zeros((200, 200), np.float32)
+    vignette = np.ones((200, 200), np.float32)
     inside = np.ones((200, 200), bool)
     scene = np.random.default_rng(1).integers(40, 200, (200, 200)).astype(np.uint8)
     darker = (scene * 0.5).astype(np.uint8)
-    bright = REALISTIC.expose(scene, theta, inside, frame_rng(0, 1)).mean()
-    dim = REALISTIC.expose(darker, theta, inside, frame_rng(0, 1)).mean()
+    bright = REALISTIC.expose(scene, vignette, inside, frame_rng(0, 1)).mean()
+    dim = REALISTIC.expose(darker, vignette, inside, frame_rng(0, 1)).mean()
     assert dim == pytest.approx(bright, rel=0.03)        # the exposure made up the factor of 2
     target = 255.0 * REALISTIC.ae_target ** (1.0 / 2.2)   # mid-grey, encoded
     assert 0.8 * target < bright < 1.3 * target
 
 
 def test_noise_is_seeded_by_seed_and_stamp():
-    theta = np.zeros((64, 64), np.float32)
+    vignette = np.ones((64, 64), np.float32)
     inside = np.ones((64, 64), bool)
     image = np.full((64, 64), 120, np.uint8)
-    a = REALISTIC.expose(image, theta, inside, frame_rng(3, 10**9))
-    b = REALISTIC.expose(image, theta, inside, frame_rng(3, 10**9))
-    c = REALISTIC.expose(image, theta, inside, frame_rng(3, 2 * 10**9))
+    a = REALISTIC.expose(image, vignette, inside, frame_rng(3, 10**9))
+    b = REALISTIC.expose(image, vignette, inside, frame_rng(3, 10**9))
+    c = REALISTIC.expose(image, vignette, inside, frame_rng(3, 2 * 10**9))
     assert np.array_equal(a, b) and not np.array_equal(a, c)
 
 
@@ -61,10 +61,10 @@ def test_clean_ideal_rgb_camera_is_the_render_itself():
 
 def test_motion_blur_only_when_the_image_moves():
     assert REALISTIC.blur_rotations(np.array([0.0, 0.0, 0.01]), 280.0) is None
-    rotations = REALISTIC.blur_rotations(np.array([0.0, 0.0, 2.0]), 280.0)
-    angles = [math.degrees(math.atan2(R[1, 0], R[0, 0])) for R in rotations]
-    assert len(rotations) == REALISTIC.blur_samples
-    assert angles[-1] - angles[0] == pytest.approx(math.degrees(2.0 * 0.01) * 0.8, rel=1e-9)
+    rotvecs = REALISTIC.blur_rotations(np.array([0.0, 0.0, 2.0]), 280.0)
+    assert rotvecs.shape == (REALISTIC.blur_samples, 3) and not rotvecs[:, :2].any()
+    assert rotvecs[-1, 2] - rotvecs[0, 2] == pytest.approx(2.0 * 0.01 * 0.8, rel=1e-9)
+    assert rotvecs.sum() == pytest.approx(0.0, abs=1e-15)   # centred on mid-exposure
 
 
 def test_sensor_settings_from_a_file_and_refusals(tmp_path):
