@@ -16,7 +16,9 @@ import yaml
 from ament_index_python.packages import get_packages_with_prefixes
 
 from corridor_world.scene import load_scene, scene_path
+from fisheye_camera.lenses import IDEAL, load_lens
 from fisheye_camera.share import read_yaml
+from fisheye_render.sensor import load_sensor
 
 OPTIONS = {"resolution": "--resolution", "duration": "--duration", "vision_period": "--vision-period",
            "lens": "--lens", "sensor": "--sensor"}
@@ -123,6 +125,15 @@ def _check_option(key: str, value: str) -> None:
     if key == "resolution":
         if not _RESOLUTION.match(value.lower()):
             raise ValueError(f"resolution {value!r}: expected WxH, e.g. 320x240")
+        return
+    if key in ("lens", "sensor"):
+        try:
+            if key == "sensor":
+                load_sensor(value)
+            elif value != IDEAL:
+                load_lens(value)
+        except ValueError as exc:
+            raise ValueError(f"{key}: {exc}") from None
         return
     try:
         ok = float(value) > 0
