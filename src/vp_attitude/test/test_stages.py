@@ -6,7 +6,8 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from fisheye_camera.camera import FisheyeModel
-from vp_attitude.edges import EdgePixels, cross, detect_edges, norm
+from fisheye_camera.lenses import load_lens
+from vp_attitude.edges import EdgePixels, circle_box, cross, detect_edges, lit_rings, norm
 from vp_attitude.great_circles import extract_planes
 from vp_attitude.params import VpParams
 from vp_attitude.rotation import order_rotation, rotation_angle_deg
@@ -164,6 +165,26 @@ def test_rim_is_masked() -> None:
     img = np.where(np.hypot(u - model.cx, v - model.cy) < 240, 200, 0).astype(np.uint8)
     edges = detect_edges(img, model, PARAMS)
     assert len(edges.rays) == 0
+
+
+def test_a_lens_field_ending_inside_the_image_circle_leaves_no_rim_edges() -> None:
+    """A T265's field (163 deg) ends inside its image circle (169 deg): the black surround's rim
+    is dropped with its margin, the scene's edges inside the field are kept."""
+    model = load_lens("t265").model
+    v, u = np.mgrid[0 : model.height, 0 : model.width]
+    rays = model.lift(np.column_stack([u.ravel(), v.ravel()]).astype(float))
+    theta = np.degrees(np.arccos(rays[:, 2])).reshape(u.shape)
+    img = np.where(theta < 81.5, 150, 0).astype(np.uint8)
+    img[380:420, 100:700] = 60   # a dark bar across the middle
+    edges = detect_edges(img, model, PARAMS)
+    found = np.degrees(np.arccos(edges.rays[:, 2]))
+    assert len(found) > 1000 and found.max() < 79.5
+    assert ((edges.pixels[:, 1] >= 377) & (edges.pixels[:, 1] <= 423)).mean() > 0.95
+    whole = img.copy()
+    whole[theta >= 81.5] = 150
+    box = circle_box(model)
+    level = PARAMS.min_image_level / 2
+    assert lit_rings(whole[box], model, level) > lit_rings(img[box], model, level)
 
 
 def test_edge_pixels_are_full_image_pixels_with_their_rays() -> None:
