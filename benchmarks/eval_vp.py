@@ -44,7 +44,7 @@ from fisheye_camera.messages import set_stamp, stamp_ns
 from fisheye_camera.mount import R_BASE_CAM
 from fisheye_camera.ros import QOS
 from fisheye_camera.share import run_defaults
-from fisheye_render.camera_sim import ENCODINGS, CameraSettings, SimulatedCamera
+from fisheye_render.camera_sim import ENCODINGS, CameraSettings, SimulatedCamera, render_cost
 from fisheye_render.renderer import Renderer, render_with_retry
 from vp_attitude.node import VpAttitudeNode
 from vp_attitude.params import METHODS, VpParams
@@ -85,7 +85,7 @@ def render_set(
     for name in scenes:
         scene = load_scene(name)
         rng = np.random.default_rng([seed, len(records)])
-        with Renderer(scene, camera.source) as renderer:
+        with Renderer(scene, camera.source, timeout_s=10.0 * render_cost(camera.source)) as renderer:
             for k in range(frames):
                 R_world_base, p = flight_pose(scene, rng, **pose_kw)
                 render, _ = render_with_retry(renderer, R_world_base, p)

@@ -12,10 +12,12 @@ from pathlib import Path
 
 from corridor_bringup.monitor import MonitorNode
 from corridor_bringup.run_options import RunOptions
+from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.contract import CAMERA_INFO, GROUND_TRUTH, IMAGE, ODOM, SETPOINT, VP_STATUS
 from fisheye_camera.lenses import IDEAL, load_lens
 from fisheye_camera.ros import yaml_defaults
-from fisheye_camera.share import run_defaults, share_dir
+from fisheye_camera.share import share_dir
+from fisheye_render.camera_sim import render_cost
 from fisheye_render.lens_warp import source_model
 
 SETTLE_S = 1.0
@@ -35,15 +37,14 @@ class Child:
 
 
 def lockstep_timeout_s(opts: RunOptions) -> float:
-    """dynamics_node's ``lockstep_timeout_s`` (set for the default 640x480 render) scaled by the
-    pixels POV-Ray renders for this run's camera, never below it: a real lens's render is larger."""
-    run, base = run_defaults(), float(yaml_defaults("quad_dynamics", "dynamics_node")["lockstep_timeout_s"])
+    """dynamics_node's ``lockstep_timeout_s`` (set for the default 640x480 render) stretched by the
+    render's pixels (`fisheye_render.camera_sim.render_cost`): a real lens's render is larger."""
+    base = float(yaml_defaults("quad_dynamics", "dynamics_node")["lockstep_timeout_s"])
     if opts.lens == IDEAL:
-        pixels = opts.width * opts.height
+        source = FisheyeModel.default(opts.width, opts.height)
     else:
         source = source_model(load_lens(opts.lens))
-        pixels = source.width * source.height
-    return base * max(1.0, pixels / (run["width"] * run["height"]))
+    return base * render_cost(source)
 
 
 def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:

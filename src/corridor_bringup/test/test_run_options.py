@@ -1,6 +1,7 @@
 """sim.sh's options are checked before anything starts: one line, UsageError (exit 2)."""
 import pytest
 
+from corridor_bringup.processes import lockstep_timeout_s, run_parameters
 from corridor_bringup.run_options import UsageError, parse, parse_resolution
 
 BASE = ["--run-node", "run_node.sh"]
@@ -33,6 +34,9 @@ def test_resolution_parses(text, size):
     (["--param", "planner_node:step_m"], "NODE:NAME:=VALUE"),
     (["--param", "ghost_node:x:=1"], "NODE one of"),
     (["--name", "a/b"], "without '/'"),
+    (["--lens", "fisheye9000"], "--lens: lens 'fisheye9000' is neither"),
+    (["--lens", "t265", "--resolution", "640x480"], "the lens t265 images 848x800"),
+    (["--sensor", "noisy"], "--sensor: sensor 'noisy' is neither"),
 ])
 def test_bad_values_are_one_line_usage_errors(argv, fragment):
     with pytest.raises(UsageError) as info:
@@ -53,3 +57,14 @@ def test_params_are_grouped_by_node():
     opts = parse(BASE + ["--param", "planner_node:step_m:=0.5", "--param", "planner_node:align_deg:=2",
                          "--param", "dynamics_node:seed:=4"])
     assert opts.params == {"planner_node": {"step_m": "0.5", "align_deg": "2"}, "dynamics_node": {"seed": "4"}}
+
+
+def test_a_real_lens_sets_the_image_size_and_stretches_the_timeouts(tmp_path):
+    ideal = parse(BASE)
+    assert lockstep_timeout_s(ideal) == 5.0 and lockstep_timeout_s(parse(BASE + ["--resolution", "320x240"])) == 5.0
+    t265 = parse(BASE + ["--lens", "t265", "--sensor", "realistic"])
+    assert (t265.width, t265.height, t265.lens, t265.sensor) == (848, 800, "t265", "realistic")
+    assert lockstep_timeout_s(t265) == pytest.approx(5.0 * 824 * 824 / (640 * 480))
+    render = run_parameters(t265, tmp_path)["render_node"]
+    assert (render["lens"], render["sensor"], render["sensor_seed"], render["width"]) == ("t265", "realistic", 0, 848)
+    assert parse(BASE + ["--lens", "t265", "--resolution", "848x800"]).width == 848

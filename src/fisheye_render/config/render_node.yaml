@@ -7,5 +7,5 @@ render_node:
     antialias: false
     antialias_threshold: 0.3      # POV-Ray +A threshold when antialias is true
     threads: 2                    # POV-Ray +WT
-    render_timeout_s: 10.0        # per attempt; a failed attempt is retried once
+    render_timeout_s: 10.0        # per attempt, for a 640x480 render (a larger one, as a real lens's, gets more in proportion to its pixels); a failed attempt is retried once
     povray_executable: povray

@@ -16,6 +16,15 @@ from .lens_warp import LensWarp
 from .sensor import frame_rng, load_sensor
 
 ENCODINGS = ("rgb8", "mono8")
+REFERENCE_PIXELS = 640 * 480
+"""The render the run's timeouts are set for (render_node's render_timeout_s, dynamics_node's
+lockstep_timeout_s): the contract's default 640x480."""
+
+
+def render_cost(source: FisheyeModel) -> float:
+    """A render of ``source`` against the reference one, by pixels (never below 1): the factor the
+    run's timeouts are stretched by for a larger render."""
+    return max(1.0, source.width * source.height / REFERENCE_PIXELS)
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,7 @@ from fisheye_camera import contract
 from fisheye_camera.mount import CAMERA_FRAME
 from fisheye_camera.ros import QOS, declare_from_yaml, spin
 
-from .camera_sim import CameraSettings, SimulatedCamera
+from .camera_sim import CameraSettings, SimulatedCamera, render_cost
 from .frames import FrameRenderer, FrameResult
 from .renderer import PovrayMissing, Renderer, RenderQuality
 
@@ -34,8 +34,8 @@ class RenderNode(Node):
                                                      p["fov_deg"], p["sensor_seed"]))
         self.model = self.camera.model
         quality = RenderQuality(p["quality"], p["antialias"], p["antialias_threshold"], p["threads"])
-        renderer = Renderer(load_scene(p["scene"]), self.camera.source, quality, p["render_timeout_s"],
-                            p["povray_executable"])
+        timeout_s = p["render_timeout_s"] * render_cost(self.camera.source)
+        renderer = Renderer(load_scene(p["scene"]), self.camera.source, quality, timeout_s, p["povray_executable"])
         self.frames = FrameRenderer(renderer, p["vision_period_s"], self.camera)
         self.info = CameraInfo(**self.model.camera_info_fields())
         self.info.header.frame_id = CAMERA_FRAME
