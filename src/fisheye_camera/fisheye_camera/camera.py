@@ -22,8 +22,9 @@ from functools import cached_property
 import numpy as np
 
 LIFT_NEWTON_STEPS = 8
-"""Newton steps of `lift` on theta_d(theta) = rho, started at theta = rho: every published
-fisheye calibration tried converges to machine precision in 4 or fewer."""
+"""Newton steps of `lift` on theta_d(theta) = rho at most, started at theta = rho; they stop once no
+angle moves by more than LIFT_TOLERANCE_RAD (the profiles out to 100 deg: 4 to 6 steps)."""
+LIFT_TOLERANCE_RAD = 1e-14
 
 _MONOTONIC_SAMPLES = 4096
 
@@ -179,7 +180,10 @@ class FisheyeModel:
             return rho
         theta = rho.copy()
         for _ in range(LIFT_NEWTON_STEPS):
-            theta = theta - (self.theta_d(theta) - rho) / self.theta_d_slope(theta)
+            step = (self.theta_d(theta) - rho) / self.theta_d_slope(theta)
+            theta -= step
+            if not np.abs(step).max(initial=0.0) > LIFT_TOLERANCE_RAD:
+                break
         return theta
 
     def project(self, rays: np.ndarray) -> np.ndarray:
