@@ -22,15 +22,13 @@ nearest one) but, with this sigma per axis, neither gates the jump nor picks the
 
 
 def load_camera_info(path: str) -> FisheyeModel:
-    """A camera_calibration_parsers YAML (image_width, camera_matrix, ...) or CameraInfo fields (width, k, d, ...)."""
+    """A camera_calibration_parsers YAML (image_width, camera_matrix, ...), a Kalibr camchain
+    (pinhole-equi), or CameraInfo fields (width, k, d, ...)."""
     with open(path, encoding="utf-8") as fh:
         data = yaml.safe_load(fh)
     try:
-        if "camera_matrix" in data:
-            return FisheyeModel.from_camera_info(
-                data["image_width"], data["image_height"], data["camera_matrix"]["data"],
-                data["distortion_model"], data["distortion_coefficients"]["data"],
-            )
+        if "k" not in data:
+            return FisheyeModel.from_calibration(data)
         return FisheyeModel.from_camera_info(
             data["width"], data["height"], data["k"], data["distortion_model"], data["d"]
         )
