@@ -142,13 +142,19 @@ class FisheyeModel:
         return min(self.fx, self.fy)
 
     @cached_property
+    def circle_radius_px(self) -> float:
+        """The image circle's semi-axis along u, pixels (along v: times fy / fx); min(W, H)/2 for the
+        seed's centred camera."""
+        if self.cx == (self.width - 1) / 2.0 and self.cy == (self.height - 1) / 2.0 and self.fx == self.fy:
+            return min(self.width, self.height) / 2.0
+        return self.fx * min((self.cx + 0.5) / self.fx, (self.width - 0.5 - self.cx) / self.fx,
+                             (self.cy + 0.5) / self.fy, (self.height - 0.5 - self.cy) / self.fy)
+
+    @property
     def rho_max(self) -> float:
         """theta_d of the image circle: the largest centred ellipse theta_d = const inside the image
         (pixel edges at -0.5 and W - 0.5); min(W, H)/(2 f) for the seed's camera."""
-        if self.is_ideal and self.cx == (self.width - 1) / 2.0 and self.cy == (self.height - 1) / 2.0:
-            return min(self.width, self.height) / 2.0 / self.fx
-        return min((self.cx + 0.5) / self.fx, (self.width - 0.5 - self.cx) / self.fx,
-                   (self.cy + 0.5) / self.fy, (self.height - 0.5 - self.cy) / self.fy)
+        return self.circle_radius_px / self.fx
 
     @cached_property
     def theta_max(self) -> float:
@@ -224,7 +230,7 @@ class FisheyeModel:
         pixels = np.asarray(pixels, dtype=float).reshape(-1, 2)
         if self.is_ideal:
             r = np.hypot(pixels[:, 0] - self.cx, pixels[:, 1] - self.cy)
-            radius = self.rho_max * self.fx
+            radius = self.circle_radius_px
             return r <= radius if margin_px <= 0.0 else r < radius - margin_px
         rho = self.normalized_radius(pixels)
         return rho <= self.rho_max if margin_px <= 0.0 else rho < self.rho_max - margin_px / self.f_min

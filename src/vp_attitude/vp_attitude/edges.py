@@ -42,8 +42,8 @@ are those of the whole image."""
 @lru_cache(maxsize=8)
 def circle_box(model: FisheyeModel) -> tuple[slice, slice]:
     """Rows and columns of the image circle's bounding box widened by BOX_PAD_PX, within the image."""
-    ru = model.rho_max * model.fx + BOX_PAD_PX
-    rv = model.rho_max * model.fy + BOX_PAD_PX
+    ru = model.circle_radius_px + BOX_PAD_PX
+    rv = model.circle_radius_px * model.fy / model.fx + BOX_PAD_PX
     return (
         slice(max(0, math.floor(model.cy - rv)), min(model.height, math.ceil(model.cy + rv) + 1)),
         slice(max(0, math.floor(model.cx - ru)), min(model.width, math.ceil(model.cx + ru) + 1)),
