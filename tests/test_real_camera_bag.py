@@ -14,8 +14,9 @@ from rosbags.highlevel import AnyReader
 from scipy.spatial.transform import Rotation
 
 from corridor_bringup.bag_player import BagPlayer
+from vp_attitude.bag_frames import Topics, load_frames
 from vp_attitude.node import VpAttitudeNode
-from vp_attitude.tune import Topics, load_frames, main
+from vp_attitude.tune import main
 
 FIXTURE = Path(__file__).resolve().parents[1] / "bags" / "fixtures" / "t265_test_turn_mono8"
 DRIVER = Topics(image="/camera/fisheye1/image_raw", camera_info="/camera/fisheye1/camera_info",

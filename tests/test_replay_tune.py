@@ -13,9 +13,10 @@ from scipy.spatial.transform import Rotation
 
 from corridor_bringup.bag import RunBag
 from corridor_bringup.bag_player import BagPlayer
+from vp_attitude.bag_frames import load_frames
 from vp_attitude.node import VpAttitudeNode
 from vp_attitude.params import VpParams
-from vp_attitude.tune import load_frames, main, plane_stage, replay
+from vp_attitude.tune import main, plane_stage, replay
 
 FIXTURE = Path(__file__).resolve().parents[1] / "bags" / "fixtures" / "test_turn_320x240"
 QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
