@@ -85,7 +85,8 @@ def render_set(
     for name in scenes:
         scene = load_scene(name)
         rng = np.random.default_rng([seed, len(records)])
-        with Renderer(scene, camera.source, timeout_s=10.0 * render_cost(camera.source)) as renderer:
+        # no lockstep waits here: a generous timeout, so a loaded machine does not end the run
+        with Renderer(scene, camera.source, timeout_s=60.0 * render_cost(camera.source)) as renderer:
             for k in range(frames):
                 R_world_base, p = flight_pose(scene, rng, **pose_kw)
                 render, _ = render_with_retry(renderer, R_world_base, p)
