@@ -61,7 +61,7 @@ class PlannerNode(Node):
             stop_distance_m=p["stop_distance_m"], turn=scene.turn, turn_offset_m=scene.width / 2,
             align_deg=p["align_deg"], heading_source=p["heading_source"], lateral_source=p["lateral_source"],
             turn_trigger=p["turn_trigger"], centre_jump_m=p["centre_jump_m"],
-            drift_lead=p["drift_lead"]))
+            drift_lead=p["drift_lead"], end_wall_range_m=p["end_wall_range_m"]))
         self.needs_corridor = "vision" in (p["lateral_source"], p["turn_trigger"])
         self.odom_raw: bytes | None = None
         self.range_raw: bytes | None = None

@@ -42,6 +42,7 @@ class PlannerParams:
     turn_trigger: str        # 'vision' (end-wall distance of the corridor pose) | 'range' (front range sensor)
     centre_jump_m: float     # a corridor pose moving the known centre line by more than this is an outlier
     drift_lead: float        # vision updates ahead the measured centre line is carried along its drift
+    end_wall_range_m: float  # an end wall sighted farther than this places it but counts no sighting
 
 
 @dataclass(frozen=True)
@@ -91,10 +92,10 @@ FIRST_AXIS = np.array([1.0, 0.0, 0.0])
 """The first corridor's axis in the corridor frame (C's x)."""
 
 END_WALL_SIGHTINGS = 2
-"""Corridor poses with an end wall (in this corridor) before the turn or the stop may come from it;
-the latest places it. A real end wall is seen again as the vehicle nears it (at 320x240, at least
-twice in the 6 m before the stop); a table or bench across the corridor, picked once far ahead, is
-not, and would otherwise take the turn where it stood."""
+"""Corridor poses with an end wall (in this corridor) nearer than `end_wall_range_m` before the
+turn or the stop may come from it; the latest pose places it. A real end wall is seen again as the
+vehicle nears it (at 320x240, at least twice in the 6 m before the stop); a table or bench across
+the corridor, picked once far ahead, is not, and would otherwise take the turn where it stood."""
 
 OUTLIERS_TO_REANCHOR = 3
 """Consecutive centre-line outliers after which the corridor poses are believed again (the
@@ -247,7 +248,8 @@ class CorridorPlanner:
                 self.centre_line, self.centre_measured, self.outliers_in_row = centre, True, 0
                 self.centre_update = self.counters.updates
         if fix.end_m is not None and self.aligned:
-            self.end_wall, self.end_sightings = camera + fix.end_m * forward, self.end_sightings + 1
+            self.end_wall = camera + fix.end_m * forward
+            self.end_sightings += fix.end_m <= self.params.end_wall_range_m
 
     def _place_turn(self, position: np.ndarray, fix: CorridorFix) -> None:
         """While the vehicle yaws at the turn and still faces the first corridor: its corridor pose

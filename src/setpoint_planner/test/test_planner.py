@@ -19,7 +19,7 @@ def params(turn="left", heading="vision", lateral="odometry", trigger="range", d
     return PlannerParams(step_m=1.0, altitude_m=1.5, turn_distance_m=2.5, stop_distance_m=2.5,
                          turn=turn, turn_offset_m=1.2, align_deg=15.0,
                          heading_source=heading, lateral_source=lateral, turn_trigger=trigger,
-                         centre_jump_m=0.5, drift_lead=drift_lead)
+                         centre_jump_m=0.5, drift_lead=drift_lead, end_wall_range_m=8.0)
 
 
 def perfect_vision(R_world_base):
@@ -158,8 +158,8 @@ def test_vision_trigger_takes_the_turn_and_stops_from_the_end_wall_distance(turn
     np.testing.assert_allclose(sp.position, [38.8, 0.0, 1.5], atol=1e-9)
     R_turned = Rotation.from_euler("z", sign * np.pi / 2).as_matrix()
     new_axis = (0.0, sign, 0.0)
-    planner.advance_setpoint(np.array([38.8, 0.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned), 0.1,
-                             fix(0.05, 10.0, along=new_axis))
+    planner.advance_setpoint(np.array([38.8, sign * 3.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned), 0.1,
+                             fix(0.05, 7.0, along=new_axis))
     assert planner.phase is Phase.LAST_CORRIDOR and planner.centre_line[0] == pytest.approx(38.8 + sign * 0.05)
     planner.advance_setpoint(np.array([38.8, sign * 4.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned), 0.1,
                              fix(0.0, 6.0, along=new_axis))
@@ -215,17 +215,32 @@ def test_the_centre_line_is_carried_along_the_drift_of_the_last_two_poses():
 
 
 def test_an_end_wall_seen_once_takes_no_turn():
-    """A line across the corridor picked once 9.7 m ahead (furniture) and never again does not take
+    """A line across the corridor picked once 7.7 m ahead (furniture) and never again does not take
     the turn when the vehicle reaches it; the end wall, seen once more (with misses between), does."""
     planner = CorridorPlanner(params(lateral="vision", trigger="vision"))
     R = np.eye(3)
-    planner.advance_setpoint(np.array([0.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0, 9.7))
+    planner.advance_setpoint(np.array([0.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0, 7.7))
     for k in range(1, 12):
         planner.advance_setpoint(np.array([float(k), 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0))
     assert planner.phase is Phase.FIRST_CORRIDOR and planner.end_sightings == 1
     for x, end in ((35.0, None), (36.0, 4.1), (37.0, None), (37.7, None)):
         planner.advance_setpoint(np.array([x, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0, end))
     assert planner.phase is Phase.LAST_CORRIDOR
+
+
+def test_an_end_wall_seen_only_far_ahead_takes_no_turn():
+    """A floor tile line picked twice 15 and 13.3 m ahead (a T265 flight) counts no sighting: the
+    vehicle flies past it; the end wall, seen twice within end_wall_range_m, takes the turn."""
+    planner = CorridorPlanner(params(lateral="vision", trigger="vision"))
+    R = np.eye(3)
+    for x, end in ((4.7, 15.0), (6.7, 13.3)):
+        planner.advance_setpoint(np.array([x, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0, end))
+    for x in np.arange(7.7, 34.0, 1.0):
+        planner.advance_setpoint(np.array([x, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0))
+    assert planner.phase is Phase.FIRST_CORRIDOR and planner.end_sightings == 0
+    for x, end in ((34.0, 6.0), (35.0, 5.0), (37.6, None)):
+        planner.advance_setpoint(np.array([x, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), np.inf, fix(0.0, end))
+    assert planner.phase is Phase.LAST_CORRIDOR and planner.end_sightings == 0  # a new corridor's count
 
 
 def test_odometry_heading_ignores_the_vision():
