@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
+from corridor_bringup import node_params
 from corridor_world.scene import Scene, load_scene
 from fisheye_camera.lenses import IDEAL, load_lens, profile_names
 from fisheye_camera.share import run_defaults
@@ -83,6 +84,17 @@ def parse_params(items: list[str]) -> dict[str, dict[str, str]]:
     return out
 
 
+def check_params(params: dict[str, dict[str, str]], vision_period_s: float) -> dict[str, dict[str, str]]:
+    """Every node's overrides checked against its declared parameters (node_params), as ROS will
+    read them; the nodes without overrides are checked too (their periods against the vision period)."""
+    try:
+        checked = {exe: node_params.check(exe, pkg, params.get(exe, {}), vision_period_s)
+                   for exe, pkg in (*NODES, FOXGLOVE)}
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    return {exe: values for exe, values in checked.items() if values}
+
+
 def _positive(value: float, option: str) -> float:
     if not (math.isfinite(value) and value > 0.0):
         raise UsageError(f"{option} {value}: must be a positive number of seconds")
@@ -129,7 +141,7 @@ def check(args: argparse.Namespace) -> RunOptions:
         raise UsageError(f"--name {name!r}: a folder name, without '/'")
     return RunOptions(scene_name=args.scene, scene=scene, seed=args.seed, duration_s=duration,
                       vision_period_s=period, width=width, height=height, out=Path(args.out), name=name,
-                      params=parse_params(args.param), startup_timeout_s=args.startup_timeout,
+                      params=check_params(parse_params(args.param), period), startup_timeout_s=args.startup_timeout,
                       run_node=args.run_node, foxglove=args.foxglove, lens=args.lens, sensor=args.sensor)
 
 

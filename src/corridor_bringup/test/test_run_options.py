@@ -33,6 +33,18 @@ def test_resolution_parses(text, size):
     (["--param", "planner_node:step_m"], "NODE:NAME:=VALUE"),
     (["--param", "ghost_node:x:=1"], "NODE one of"),
     (["--name", "a/b"], "without '/'"),
+    (["--param", "vp_attitude_node:methd:=sequential"], "no parameter 'methd' (did you mean 'method'?)"),
+    (["--param", "vp_attitude_node:method:=bogus"], "method must be one of"),
+    (["--param", "planner_node:heading_source:=compass"], "heading_source must be one of vision, odometry"),
+    (["--param", "planner_node:step_m:=far"], "step_m:=far: expected a float"),
+    (["--param", "render_node:quality:=1.5"], "expected an integer"),
+    (["--param", "render_node:encoding:=bgr8"], "encoding must be one of"),
+    (["--param", "render_node:width:=320"], "set it with --resolution"),
+    (["--param", "dynamics_node:lockstep:=maybe"], "expected a boolean"),
+    (["--param", "dynamics_node:lockstep_timeout_s:=0"], "must be > 0"),
+    (["--param", "dynamics_node:gains:=fast"], "no gains entry 'fast'"),
+    (["--param", "dynamics_node:start_pose:=[1, 0]x"], "expected a list of floats"),
+    (["--vision-period", "0.005"], "multiples of the odometry period"),
 ])
 def test_bad_values_are_one_line_usage_errors(argv, fragment):
     with pytest.raises(UsageError) as info:
@@ -52,4 +64,11 @@ def test_a_bad_scene_file_is_one_line(tmp_path):
 def test_params_are_grouped_by_node():
     opts = parse(BASE + ["--param", "planner_node:step_m:=0.5", "--param", "planner_node:align_deg:=2",
                          "--param", "dynamics_node:seed:=4"])
-    assert opts.params == {"planner_node": {"step_m": "0.5", "align_deg": "2"}, "dynamics_node": {"seed": "4"}}
+    assert opts.params == {"planner_node": {"step_m": "0.5", "align_deg": "2.0"}, "dynamics_node": {"seed": "4"}}
+
+
+def test_param_values_are_written_as_ros_reads_their_declared_type():
+    opts = parse(BASE + ["--param", "dynamics_node:start_pose:=[2, 0, 1.5, 0]", "--param", "render_node:antialias:=True",
+                         "--param", "vp_attitude_node:corridor.near_m:=4"])
+    assert opts.params == {"dynamics_node": {"start_pose": "[2.0, 0.0, 1.5, 0.0]"},
+                           "render_node": {"antialias": "true"}, "vp_attitude_node": {"corridor.near_m": "4.0"}}
