@@ -5,7 +5,12 @@ run's summary.
 Exit codes (README, "The main job"): 0 mission complete or duration reached, 1 crash,
 2 usage error (nothing started), 3 a process died, 4 the vision chain failed (no
 accepted frame, or lockstep timeouts on more than ``MAX_TIMEOUT_SHARE`` of the vision
-instants).
+instants), 128 + N interrupted by signal N (130 SIGINT, 143 SIGTERM; the summary is
+written all the same).
+
+The first SIGINT or SIGTERM ends the run the normal way; a later one only hurries the
+shutdown (the nodes but the recorder get ``HURRY_S`` to stop instead of ``STOP_TIMEOUT_S``),
+and the summary, the bag, the domain and the temporary folder are still seen to.
 """
 from __future__ import annotations
 
@@ -16,6 +21,7 @@ import signal
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import rclpy
@@ -33,15 +39,41 @@ STOP_WAIT_S = 5.0
 vision instant."""
 
 
-def _interrupt(signum, frame) -> None:
-    raise KeyboardInterrupt
+EXIT_SIGNAL = 128
 
 
-def fly(children: list[Child], monitor: MonitorNode, progress: Progress, duration_s: float) -> list[Child]:
-    """Spin the monitor and print progress until the run ends; the children that died."""
+class Interrupt:
+    """The signals the supervisor was sent (its SIGINT and SIGTERM handler, which raises
+    nothing: the loops look at it). With ``watch_parent``, the loss of the parent process
+    counts as a SIGTERM: a campaign flight ends with its worker."""
+
+    def __init__(self, watch_parent: bool = False) -> None:
+        self.signum: int | None = None
+        self.count = 0
+        self.parent = os.getppid() if watch_parent else None
+
+    def __call__(self, signum: int, frame: object) -> None:
+        self.signum = self.signum or signum
+        self.count += 1
+
+    def stopping(self) -> bool:
+        """Whether the run must end now (a signal, or the parent is gone)."""
+        if self.parent is not None and os.getppid() != self.parent and self.signum is None:
+            print(f"[sim] the parent process {self.parent} is gone: stopping", file=sys.stderr, flush=True)
+            self(signal.SIGTERM, None)
+        return self.signum is not None
+
+    def hurried(self) -> bool:
+        """A second signal came: shut down quickly."""
+        return self.count > 1
+
+
+def fly(children: list[Child], monitor: MonitorNode, progress: Progress, duration_s: float,
+        stopping: Callable[[], bool]) -> list[Child]:
+    """Spin the monitor and print progress until the run ends (or ``stopping()``); the children that died."""
     tty = sys.stdout.isatty()
     last_print, complete_wall, faults = 0.0, None, (0, 0)
-    while True:
+    while not stopping():
         monitor.spin_once(0.05)
         died = [c for c in children if c.proc.poll() is not None]
         wall = time.monotonic() - progress.first_wall if progress.first_wall else 0.0
@@ -57,6 +89,7 @@ def fly(children: list[Child], monitor: MonitorNode, progress: Progress, duratio
         waited = complete_wall is not None and time.monotonic() - complete_wall > STOP_WAIT_S
         if progress.stopped or waited or progress.crashed or progress.sim_time_s >= duration_s:
             return []
+    return []
 
 
 def exit_code(summary: dict, dead: list[Child], vision_period_s: float) -> int:
@@ -73,7 +106,7 @@ def exit_code(summary: dict, dead: list[Child], vision_period_s: float) -> int:
     return EXIT_OK
 
 
-def run(opts: RunOptions) -> int:
+def run(opts: RunOptions, interrupt: Interrupt) -> int:
     """One run alone in its ROS graph: a domain of the machine's pool held from before the first
     node starts until the last one has stopped."""
     name = opts.name or f"{time.strftime('%Y%m%d-%H%M%S')}_{Path(opts.scene_name).stem}_seed{opts.seed}"
@@ -84,7 +117,6 @@ def run(opts: RunOptions) -> int:
         domain = domain_pool.acquire(domain_pool.requested_domain())
     except (domain_pool.DomainBusy, ValueError) as e:
         raise UsageError(str(e)) from e
-    signal.signal(signal.SIGTERM, _interrupt)
     bag.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix="sim-run-"))
     (work / "logs").mkdir()
@@ -99,21 +131,21 @@ def run(opts: RunOptions) -> int:
           flush=True)
     children: list[Child] = []
     died: list[Child] = []
-    interrupted = False
-    try:
-        start_nodes(opts, bag, work / "logs", monitor, env, domain.fd, children)
-        died = fly(children, monitor, progress, opts.duration_s)
-    except KeyboardInterrupt:
-        interrupted = True
+    if start_nodes(opts, bag, work / "logs", monitor, env, domain.fd, children, interrupt.stopping):
+        died = fly(children, monitor, progress, opts.duration_s, interrupt.stopping)
     wall_time = time.monotonic() - progress.first_wall if progress.first_wall else 0.0
     if sys.stdout.isatty():
         print()
-    killed = stop(children, monitor)
+    if interrupt.signum is not None:
+        print(f"[sim] {signal.Signals(interrupt.signum).name}: stopping the nodes (again to hurry)", flush=True)
+    killed = stop(children, monitor, interrupt.hurried)
     monitor.destroy_node()
     rclpy.try_shutdown()
     domain.release()
-    return finish(opts, bag, work, progress, died, killed,
-                  dict(wall_time_s=wall_time, seed=opts.seed, interrupted=interrupted, ros_domain_id=domain.domain))
+    code = finish(opts, bag, work, progress, died, killed,
+                  dict(wall_time_s=wall_time, seed=opts.seed, interrupted=interrupt.signum is not None,
+                       ros_domain_id=domain.domain))
+    return EXIT_SIGNAL + interrupt.signum if interrupt.signum is not None else code
 
 
 def finish(opts: RunOptions, bag: Path, work: Path, progress: Progress, died: list[Child], killed: list[str],
@@ -138,6 +170,9 @@ def finish(opts: RunOptions, bag: Path, work: Path, progress: Progress, died: li
                    "scene": opts.scene_name, "error": str(e), **extra}
         write_summary(bag / "summary.json", summary)
     for c in dead:
+        with (logs / c.log.name).open("a") as log:  # its last words: a killed node has none of its own
+            log.write(f"[sim] {c.name} ended with {describe_exit(c.proc.returncode)} at sim time "
+                      f"{progress.sim_time_s:.1f} s\n")
         print(f"[sim] {c.name} died (exit {c.proc.returncode}); last lines of {logs / c.log.name}:", file=sys.stderr)
         print("".join((logs / c.log.name).read_text().splitlines(keepends=True)[-15:]), file=sys.stderr)
     print(json.dumps({k: v for k, v in summary.items() if k != "recorded_counts"}, indent=2))
@@ -151,13 +186,28 @@ def finish(opts: RunOptions, bag: Path, work: Path, progress: Progress, died: li
     return code
 
 
+def describe_exit(code: int) -> str:
+    """'exit 3', or 'signal SIGKILL' for a process a signal ended."""
+    return f"signal {signal.Signals(-code).name}" if code < 0 else f"exit {code}"
+
+
 def main(argv: list[str] | None = None) -> int:
     try:
         opts = parse(argv)
-        return run(opts)
     except UsageError as e:
         print(f"sim.sh: error: {e}", file=sys.stderr)
         return EXIT_USAGE
+    interrupt = Interrupt(watch_parent=opts.flight_tmpdir is not None)
+    signal.signal(signal.SIGINT, interrupt)
+    signal.signal(signal.SIGTERM, interrupt)
+    try:
+        return run(opts, interrupt)
+    except UsageError as e:
+        print(f"sim.sh: error: {e}", file=sys.stderr)
+        return EXIT_USAGE
+    finally:
+        if opts.flight_tmpdir is not None:  # a campaign flight's own folder: its worker may be gone
+            shutil.rmtree(opts.flight_tmpdir, ignore_errors=True)
 
 
 if __name__ == "__main__":

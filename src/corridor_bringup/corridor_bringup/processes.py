@@ -1,12 +1,15 @@
 """The run's node processes: each started through scripts/run_node.sh (`ros2 run` on a
 real ROS install) with its package's params file and the run's overrides, and stopped
-so that nothing in flight is lost."""
+so that nothing in flight is lost. A node gets SIGINT when its supervisor dies, even by
+SIGKILL (util-linux ``setpriv --pdeathsig``, where installed): no node outlives its run."""
 from __future__ import annotations
 
+import shutil
 import signal
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -22,6 +25,12 @@ the reliable samples not yet acknowledged)."""
 CHAIN = ((GROUND_TRUTH, 0, 2), (ODOM, 0, 3), (IMAGE, 1, 2), (CAMERA_INFO, 1, 2), (VP_STATUS, 1, 3), (SETPOINT, 1, 1))
 """(topic, publishers, subscribers) in the graph before the simulator may publish t_0: the
 monitor and the recorder subscribe too."""
+STOP_TIMEOUT_S = 10.0
+"""Wall seconds each group of nodes gets between its SIGINT and a SIGKILL."""
+HURRY_S = 1.0
+"""The same once the shutdown is hurried (a second Ctrl-C), for every node but the recorder,
+which always gets STOP_TIMEOUT_S to close the bag."""
+_SETPRIV = shutil.which("setpriv")
 
 
 @dataclass
@@ -56,42 +65,49 @@ def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:
 
 
 def start_nodes(opts: RunOptions, bag: Path, log_dir: Path, monitor: MonitorNode, env: dict[str, str],
-                domain_fd: int, children: list[Child]) -> None:
+                domain_fd: int, children: list[Child], stopping: Callable[[], bool]) -> bool:
     """Every node through run_node.sh, appended to ``children`` as it starts (so an interrupt
     stops those already started); the simulator once the vision chain is up. Each child
-    inherits the domain lock's descriptor ``domain_fd``."""
+    inherits the domain lock's descriptor ``domain_fd``. False when ``stopping()`` came first."""
     values = run_parameters(opts, bag)
     for exe, pkg in opts.nodes():
         # Node-scoped, or the params file's node-scoped value would win over a plain -p.
         overrides = [a for k, v in values[exe].items() for a in ("-p", f"{exe}:{k}:={v}")]
         if exe == "dynamics_node":
-            wait_for_chain(monitor, children, opts.startup_timeout_s)
+            wait_for_chain(monitor, children, opts.startup_timeout_s, stopping)
+        if stopping():
+            return False
         log = log_dir / f"{exe}.log"
         params = share_dir(pkg) / "config" / f"{exe}.yaml"
+        cmd = [opts.run_node, pkg, exe, "--ros-args", "--params-file", str(params), *overrides]
+        if _SETPRIV is not None:
+            cmd = [_SETPRIV, "--pdeathsig", "INT", "--", *cmd]
         with log.open("w") as out:
-            proc = subprocess.Popen([opts.run_node, pkg, exe, "--ros-args", "--params-file", str(params), *overrides],
-                                    stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+            proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                                     start_new_session=True, env=env, pass_fds=(domain_fd,))
         children.append(Child(exe, proc, log))
         print(f"[sim] started {exe} (pid {proc.pid}), log {log}", flush=True)
+    return True
 
 
-def wait_for_chain(monitor: MonitorNode, children: list[Child], timeout_s: float) -> None:
-    """Until every node of the lockstep chain is in the graph (or a child died, or the timeout)."""
+def wait_for_chain(monitor: MonitorNode, children: list[Child], timeout_s: float, stopping: Callable[[], bool]) -> None:
+    """Until every node of the lockstep chain is in the graph (or a child died, ``stopping()``, or the timeout)."""
     deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline and all(c.proc.poll() is None for c in children):
+    while time.monotonic() < deadline and all(c.proc.poll() is None for c in children) and not stopping():
         if all(monitor.count_publishers(t) >= pubs and monitor.count_subscribers(t) >= subs
                for t, pubs, subs in CHAIN):
             return
         monitor.spin_once(0.1)
+    if stopping():
+        return
     print("[sim] warning: the vision chain is not complete in the ROS graph; starting the simulator anyway",
           file=sys.stderr)
 
 
-def stop(children: list[Child], monitor: MonitorNode, timeout_s: float = 10.0) -> list[str]:
+def stop(children: list[Child], monitor: MonitorNode, hurried: Callable[[], bool]) -> list[str]:
     """SIGINT the simulator (the source of all traffic), let what is in flight arrive, then the
-    other nodes, the recorder last; SIGKILL whatever is still there after ``timeout_s``.
-    Returns the names of the nodes that had to be killed."""
+    other nodes, the recorder last; SIGKILL whatever is still there after ``STOP_TIMEOUT_S``
+    (``HURRY_S`` but for the recorder once ``hurried()``). The names of the nodes that had to be killed."""
     simulator = [c for c in children if c.name == "dynamics_node"]
     recorder = [c for c in children if c.name == "recorder_node"]
     others = [c for c in children if c not in simulator + recorder]
@@ -100,14 +116,17 @@ def stop(children: list[Child], monitor: MonitorNode, timeout_s: float = 10.0) -
         for c in group:
             if c.proc.poll() is None:
                 c.proc.send_signal(signal.SIGINT)
-        deadline = time.monotonic() + timeout_s
+        start = time.monotonic()
+        while any(c.proc.poll() is None for c in group):
+            waited = time.monotonic() - start
+            if waited > STOP_TIMEOUT_S or (waited > HURRY_S and hurried() and group is not recorder):
+                break
+            time.sleep(0.05)
         for c in group:
-            try:
-                c.proc.wait(max(0.1, deadline - time.monotonic()))
-            except subprocess.TimeoutExpired:
+            if c.proc.poll() is None:
                 c.proc.kill()
                 c.proc.wait()
                 killed.append(c.name)
-        if group is simulator:
+        if group is simulator and not hurried():
             monitor.drain(SETTLE_S)
     return killed

@@ -53,6 +53,9 @@ class RunOptions:
     foxglove: bool = False
     lens: str = "ideal"
     sensor: str = "clean"
+    flight_tmpdir: Path | None = None
+    """A campaign flight's own temporary folder: the run ends when its parent (the engine's
+    worker) is gone, and removes this folder at its end."""
 
     def nodes(self) -> tuple[tuple[str, str], ...]:
         """NODES, and with --foxglove the live view after the recorder."""
@@ -142,7 +145,8 @@ def check(args: argparse.Namespace) -> RunOptions:
     return RunOptions(scene_name=args.scene, scene=scene, seed=args.seed, duration_s=duration,
                       vision_period_s=period, width=width, height=height, out=Path(args.out), name=name,
                       params=check_params(parse_params(args.param), period), startup_timeout_s=args.startup_timeout,
-                      run_node=args.run_node, foxglove=args.foxglove, lens=args.lens, sensor=args.sensor)
+                      run_node=args.run_node, foxglove=args.foxglove, lens=args.lens, sensor=args.sensor,
+                      flight_tmpdir=Path(args.flight_tmpdir) if args.flight_tmpdir else None)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -173,6 +177,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--foxglove", action="store_true", help="serve the run live to the Foxglove app (foxglove_node)")
     p.add_argument("--startup-timeout", type=float, default=60.0, help="wall seconds for the nodes to come up")
     p.add_argument("--run-node", required=True, help=argparse.SUPPRESS)  # sim.sh passes scripts/run_node.sh
+    p.add_argument("--flight-tmpdir", default=None, help=argparse.SUPPRESS)  # campaign_flight: RunOptions.flight_tmpdir
     return p
 
 

@@ -68,7 +68,8 @@ def test_params_are_grouped_by_node():
 
 
 def test_param_values_are_written_as_ros_reads_their_declared_type():
-    opts = parse(BASE + ["--param", "dynamics_node:start_pose:=[2, 0, 1.5, 0]", "--param", "render_node:antialias:=True",
+    opts = parse(BASE + ["--param", "dynamics_node:start_pose:=[2, 0, 1.5, 0]",
+                         "--param", "render_node:antialias:=True",
                          "--param", "vp_attitude_node:corridor.near_m:=4"])
     assert opts.params == {"dynamics_node": {"start_pose": "[2.0, 0.0, 1.5, 0.0]"},
                            "render_node": {"antialias": "true"}, "vp_attitude_node": {"corridor.near_m": "4.0"}}

@@ -7,9 +7,11 @@ image is written, while we wait for the next pose), then waits for its own
 pose file ``pose<N>.inc``: it loops on ``file_exists()`` of that file, and
 between checks sleeps in ``file_exists("wake.fifo")`` (opening a FIFO for
 reading blocks in open(2) until a writer comes: no busy work). We write the
-pose file atomically (rename), then hold ``wake.fifo`` open read-write until
-the frame's image is closed, so every open POV-Ray makes meanwhile passes at
-once. Correctness rests on the per-frame file name alone; the FIFO only
+pose file atomically (rename), then open and close ``wake.fifo`` at once and
+again every 50 ms until the frame's image is closed: each such open lets a
+blocked POV-Ray through, and none is held, so a renderer that is stopped
+(SIGSTOP) leaves POV-Ray asleep in open(2) rather than spinning on an open
+writer. Correctness rests on the per-frame file name alone; the FIFO only
 saves CPU. The image is taken the moment POV-Ray closes it (inotify
 IN_CLOSE_WRITE), not when its front end gets round to the next frame.
 """
@@ -27,6 +29,7 @@ import tempfile
 import threading
 import time
 import weakref
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -60,9 +63,11 @@ class _CloseWatch:
             raise OSError(ctypes.get_errno(), "inotify failed")
         self.closed: set[str] = set()
 
-    def wait(self, name: str, deadline: float, proc: subprocess.Popen) -> None:
-        """Block until ``name`` was closed after writing; RenderError on timeout or exit."""
+    def wait(self, name: str, deadline: float, proc: subprocess.Popen, tick: Callable[[], None]) -> None:
+        """Block until ``name`` was closed after writing, calling ``tick`` every 50 ms at most;
+        RenderError on timeout or exit."""
         while name not in self.closed:
+            tick()
             if proc.poll() is not None:
                 raise RenderError(f"POV-Ray exited with code {proc.returncode}")
             remaining = deadline - time.monotonic()
@@ -165,7 +170,6 @@ class Renderer:
         self._traces: list[float] = []
         self._cond = threading.Condition()
         self._frame = 0
-        self._wake: int | None = None
         self._start()
 
     def _frame_sdl(self) -> str:
@@ -224,21 +228,17 @@ class Renderer:
         try:
             pose.with_suffix(".tmp").write_text(camera_sdl(self.model, R_world_base, p_world_base))
             pose.with_suffix(".tmp").replace(pose)
-            self._wake = os.open(self._dir / "wake.fifo", os.O_RDWR | os.O_NONBLOCK)
             name = f"frame{self._frame:0{len(str(_LAST_FRAME))}d}.ppm"
-            self._watch.wait(name, deadline, proc)
-            self._sleep_povray()
+            self._watch.wait(name, deadline, proc, self._wake_povray)
             pose.unlink()
             return self._read_image(self._dir / name)
         except RenderError as exc:
             self.stop()
             raise RenderError(self._reason(str(exc))) from None
 
-    def _sleep_povray(self) -> None:
-        """Close the wake FIFO: POV-Ray sleeps at the next frame's pose wait."""
-        if self._wake is not None:
-            os.close(self._wake)
-            self._wake = None
+    def _wake_povray(self) -> None:
+        """Open and close the wake FIFO: a POV-Ray blocked in its open(2) of it goes on."""
+        os.close(os.open(self._dir / "wake.fifo", os.O_RDWR | os.O_NONBLOCK))
 
     @property
     def last_trace_s(self) -> float:
@@ -264,7 +264,6 @@ class Renderer:
         if proc is not None:
             _kill(proc)
             self._live.remove(proc)
-        self._sleep_povray()
 
     def close(self) -> None:
         """Stop POV-Ray and remove the private directory (also done at garbage
