@@ -5,14 +5,17 @@ import os
 import re
 import signal
 import subprocess
+import time
 from pathlib import Path
 
 import pytest
-from sim_helpers import sim_env, wait_for_line
+from sim_helpers import flight_pids, sim_env, wait_for_line
+
+from corridor_bringup import domain_pool
 
 SIM = str(Path(__file__).resolve().parents[1] / "scripts" / "sim.sh")
 SMALL = ["--scene", "test_turn", "--resolution", "320x240"]
-EXIT_USAGE, EXIT_DIED, EXIT_VISION = 2, 3, 4
+EXIT_USAGE, EXIT_DIED, EXIT_VISION, EXIT_SIGINT = 2, 3, 4, 130
 
 
 def sim(args: list[str], tmp: Path, timeout: float = 240.0) -> subprocess.CompletedProcess:
@@ -20,8 +23,10 @@ def sim(args: list[str], tmp: Path, timeout: float = 240.0) -> subprocess.Comple
 
 
 # Every option's check is unit-tested in src/corridor_bringup/test/test_run_options.py; here the
-# whole path through sim.sh, for two of them.
-@pytest.mark.parametrize("args", [["--resolution", "abc"], ["--vision-period", "0"]])
+# whole path through sim.sh, for a few of them.
+@pytest.mark.parametrize("args", [["--resolution", "abc"], ["--vision-period", "0"],
+                                  ["--param", "vp_attitude_node:methd:=sequential"],
+                                  ["--param", "vp_attitude_node:method:=bogus"]])
 def test_bad_options_exit_2_with_one_line_and_leave_nothing(tmp_path, args):
     run = sim([*args, "--out", str(tmp_path / "bags")], tmp_path)
     assert run.returncode == EXIT_USAGE, run.stdout + run.stderr
@@ -58,15 +63,40 @@ def test_every_render_failing_exits_4_and_counts_the_failures(tmp_path):
     assert leftovers == [], f"temporary folders left behind: {leftovers}"
 
 
-def test_a_hung_renderer_times_out_is_killed_and_listed(tmp_path):
+def _cpu_s(pid: int) -> float:
+    """User + system CPU seconds of a process."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def _child(pid: int, name: str) -> int | None:
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            comm, rest = stat.read_text().rsplit(")", 1)
+        except OSError:
+            continue
+        if comm.endswith(f"({name}") and int(rest.split()[1]) == pid:
+            return int(stat.parent.name)
+    return None
+
+
+def test_a_hung_renderer_times_out_is_killed_and_listed_and_its_povray_sleeps(tmp_path):
     env = sim_env(tmp_path)
-    proc = subprocess.Popen([SIM, *SMALL, "--duration", "6", "--out", str(tmp_path / "bags"), "--name", "hung",
+    proc = subprocess.Popen([SIM, *SMALL, "--duration", "8", "--out", str(tmp_path / "bags"), "--name", "hung",
                              "--param", "dynamics_node:lockstep_timeout_s:=0.5"],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env)
     try:
         pid = int(wait_for_line(proc, r"started render_node \(pid (\d+)\)", 120)[1])
         wait_for_line(proc, r"started dynamics_node", 120)
-        os.kill(pid, signal.SIGSTOP)
+        deadline = time.monotonic() + 60
+        while (povray := _child(pid, "povray")) is None or _cpu_s(povray) < 0.5:  # frames are rendered
+            assert time.monotonic() < deadline and proc.poll() is None, "POV-Ray never rendered"
+            time.sleep(0.05)
+        os.kill(pid, signal.SIGSTOP)  # most likely in the middle of a frame
+        time.sleep(1.5)  # POV-Ray ends the frame it renders, then waits for the next pose
+        before = _cpu_s(povray)
+        time.sleep(2.0)
+        assert _cpu_s(povray) - before < 0.2, "POV-Ray spins while its renderer is stopped"
         assert proc.wait(timeout=180) == EXIT_VISION
     finally:
         if proc.poll() is None:
@@ -74,6 +104,30 @@ def test_a_hung_renderer_times_out_is_killed_and_listed(tmp_path):
     summary = json.loads((tmp_path / "bags" / "hung" / "summary.json").read_text())
     assert summary["lockstep_timeouts"] >= 3
     assert summary["nodes_killed_at_shutdown"] == ["render_node"]
+
+
+def test_a_second_sigint_hurries_the_shutdown_and_the_run_still_ends_clean(tmp_path):
+    proc = subprocess.Popen([SIM, *SMALL, "--duration", "30", "--out", str(tmp_path / "bags"), "--name", "twice"],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=sim_env(tmp_path))
+    try:
+        wait_for_line(proc, r"started dynamics_node", 120)
+        assert flight_pids(tmp_path), "no node runs with the run's TMPDIR"
+        wait_for_line(proc, r"\[sim\] t +[1-9]", 120)  # in flight (a progress line every 10 s)
+        proc.send_signal(signal.SIGINT)
+        time.sleep(1.5)
+        proc.send_signal(signal.SIGINT)
+        out, _ = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == EXIT_SIGINT, out
+    assert b"Traceback" not in out
+    summary = json.loads((tmp_path / "bags" / "twice" / "summary.json").read_text())
+    assert summary["interrupted"] and summary["sim_time_s"] > 0.0 and summary["processes_died"] == []
+    assert (tmp_path / "bags" / "twice" / "metadata.yaml").is_file()  # the bag was closed
+    assert flight_pids(tmp_path) == []
+    assert [p.name for p in tmp_path.iterdir()] == ["bags"]  # the temporary folder is gone
+    domain_pool.acquire(summary["ros_domain_id"]).release()  # the domain is free again
 
 
 def test_summary_json_is_strict(tmp_path):

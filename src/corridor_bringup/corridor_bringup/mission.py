@@ -179,7 +179,7 @@ def finish(opts: RunOptions, bag: Path, work: Path, progress: Progress, died: li
     written = sorted(p.name + ("/" if p.is_dir() else "") for p in bag.iterdir())
     print(f"[sim] in {bag}: {', '.join(written)}")
     code = exit_code(summary, dead, opts.vision_period_s)
-    if code == EXIT_VISION:
+    if code == EXIT_VISION and not extra["interrupted"]:
         print(f"[sim] the vision chain failed: {summary.get('vision_frames', 0)} frames, "
               f"{summary.get('vision_rejected', 0)} rejected, {summary.get('lockstep_timeouts', 0)} lockstep "
               f"timeouts, {summary.get('render_failures', 0)} render failures", file=sys.stderr)
