@@ -62,10 +62,13 @@ def test_a_flight_whose_worker_fails_is_recorded_and_the_others_go_on(tmp_path, 
         return {"flight": flight.name, "status": OK, "exit_code": 0}
 
     monkeypatch.setattr(campaign, "fly", fly)
+    (tmp_path / "records").mkdir()
     with Client(processes=False, n_workers=1, threads_per_worker=1, dashboard_address=None) as client:
-        ended = dict(campaign.run_flights(client, spec.flights(), 1, tmp_path, tmp_path, 10.0))
+        ended = dict(campaign.run_flights(client, spec.flights(), 1, tmp_path, tmp_path, 10.0, campaign.Stop()))
     assert [ended[f]["status"] for f in spec.flights()] == [OK, DIED, OK]
     assert ended[spec.flights()[1]]["error"] == "RuntimeError: worker lost"
+    # the campaign's own record of it, as campaign.csv will say
+    assert json.loads((tmp_path / "records" / "test_turn_seed1.json").read_text()) == ended[spec.flights()[1]]
 
 
 def test_the_campaign_holds_its_callers_domain_so_no_flight_gets_it(monkeypatch):
