@@ -6,6 +6,7 @@ import os
 import subprocess
 from pathlib import Path
 
+import dask
 import pytest
 from distributed import Client, LocalCluster
 
@@ -83,8 +84,16 @@ def test_the_campaign_holds_its_callers_domain_so_no_flight_gets_it(monkeypatch)
     domain_pool.acquire(mine).release()
 
 
+def test_a_scheduler_that_retries_a_lost_flight_is_refused():
+    with LocalCluster(n_workers=1, processes=False, dashboard_address=None) as cluster:  # dask's default: 3 retries
+        with pytest.raises(campaign.Refused, match="allowed-failures 3"):
+            with campaign.engine(cluster.scheduler_address, None):
+                pass
+
+
 def test_an_existing_cluster_takes_as_many_flights_as_it_has_threads():
-    with LocalCluster(n_workers=1, threads_per_worker=3, processes=False, dashboard_address=None) as cluster:
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}), \
+            LocalCluster(n_workers=1, threads_per_worker=3, processes=False, dashboard_address=None) as cluster:
         with campaign.engine(cluster.scheduler_address, None) as (client, window):
             assert window == 3 and client.submit(sum, [1, 2]).result() == 3
         with campaign.engine(cluster.scheduler_address, 2) as (_, window):
