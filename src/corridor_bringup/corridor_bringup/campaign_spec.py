@@ -4,6 +4,10 @@
 Every key but `scenes`, `seeds`, `name` and `timeout_s` is an axis: a value is a constant of
 the campaign, a list of values is crossed with the other axes. A cell is one combination of
 scene and axis values; its flights are its seeds.
+
+Every flight of the grid is checked as sim.sh checks its command line (run_options) before
+anything starts. The spec is read as YAML 1.1 without its hexadecimal, octal and
+sexagesimal integers, so that a resolution such as `0x0` stays the string it looks like.
 """
 from __future__ import annotations
 
@@ -13,10 +17,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import yaml
-from ament_index_python.packages import get_packages_with_prefixes
 
+from corridor_bringup.run_options import UsageError, parse
 from corridor_world.scene import load_scene, scene_path
-from fisheye_camera.share import read_yaml
 
 OPTIONS = {"resolution": "--resolution", "duration": "--duration", "vision_period": "--vision-period",
            "lens": "--lens", "sensor": "--sensor"}
@@ -25,7 +28,17 @@ KEYS = {"name", "scenes", "seeds", "params", "timeout_s", *OPTIONS}
 DEFAULT_TIMEOUT_S = 900.0
 """Wall seconds a flight may take before it is stopped and recorded as a timeout."""
 _PARAM = re.compile(r"^([A-Za-z_]\w*):([A-Za-z_][\w.]*)$")
-_RESOLUTION = re.compile(r"^[1-9]\d*x[1-9]\d*$")
+_INT = "tag:yaml.org,2002:int"
+
+
+class SpecLoader(yaml.SafeLoader):
+    """YAML's safe loader whose integers are decimal only (`0x0` is a string, not 0)."""
+
+
+SpecLoader.yaml_implicit_resolvers = {
+    first: [(tag, rx) for tag, rx in resolvers if tag != _INT]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()}
+SpecLoader.add_implicit_resolver(_INT, re.compile(r"^[-+]?(0|[1-9][0-9_]*)$"), list("-+0123456789"))
 
 
 @dataclass(frozen=True)
@@ -119,34 +132,19 @@ def parse_seeds(v: object) -> tuple[int, ...]:
     return tuple(v)
 
 
-def _check_option(key: str, value: str) -> None:
-    if key == "resolution":
-        if not _RESOLUTION.match(value.lower()):
-            raise ValueError(f"resolution {value!r}: expected WxH, e.g. 320x240")
-        return
-    try:
-        ok = float(value) > 0
-    except ValueError:
-        ok = False
-    if not ok:
-        raise ValueError(f"{key} {value!r}: expected seconds > 0")
-
-
-def node_parameters(exe: str) -> set[str]:
-    """The parameters of node `exe` in its package's installed config/<exe>.yaml."""
-    for package, prefix in get_packages_with_prefixes().items():
-        path = Path(prefix, "share", package, "config", f"{exe}.yaml")
-        if path.is_file():
-            return set(yaml.safe_load(path.read_text())[exe]["ros__parameters"])
-    raise ValueError(f"params: no node {exe!r} (no installed config/{exe}.yaml)")
-
-
 def _check_param(key: str) -> None:
-    m = _PARAM.match(key)
-    if not m:
+    if not _PARAM.match(key):
         raise ValueError(f"params: {key!r}: expected NODE:NAME")
-    if m[2] not in node_parameters(m[1]):
-        raise ValueError(f"params: {m[1]} has no parameter {m[2]!r}")
+
+
+def check_flights(flights: list[Flight]) -> None:
+    """Each flight's command line as sim.sh checks it (every option, every combination); ValueError
+    naming the first flight sim.sh would refuse."""
+    for flight in flights:
+        try:
+            parse(["--run-node", "run_node.sh", *flight.mission_args()])
+        except UsageError as e:
+            raise ValueError(f"flight {flight.name}: {e}") from None
 
 
 def _scene(entry: object, base: Path) -> str:
@@ -174,9 +172,6 @@ def parse_spec(data: object, default_name: str, base: Path) -> Spec:
     if not scenes or len({Path(s).stem for s in scenes}) != len(scenes):
         raise ValueError(f"scenes: expected distinct scene names, got {list(scenes)}")
     axes = [(k, _values(k, data[k])) for k in OPTIONS if k in data]
-    for key, values in axes:
-        for v in values:
-            _check_option(key, v)
     params = data.get("params") or {}
     if not isinstance(params, dict):
         raise ValueError("params: expected a mapping NODE:NAME -> values")
@@ -189,11 +184,23 @@ def parse_spec(data: object, default_name: str, base: Path) -> Spec:
     name = str(data.get("name") or default_name)
     if _slug(name) != name:
         raise ValueError(f"name {name!r}: letters, digits and ._=+- only")
-    return Spec(name, scenes, parse_seeds(data["seeds"]), tuple(axes), float(timeout))
+    spec = Spec(name, scenes, parse_seeds(data["seeds"]), tuple(axes), float(timeout))
+    check_flights(spec.flights())
+    return spec
 
 
 def load_spec(path: Path) -> Spec:
     """The spec in a YAML file (its name: the `name` key, else the file's stem)."""
     path = Path(path)
-    data = read_yaml(path, "the spec")
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise ValueError(f"cannot read the spec {path}: {exc.strerror or exc}") from None
+    try:
+        data = yaml.load(text, Loader=SpecLoader)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        raise ValueError(f"the spec {path}: not valid YAML: {getattr(exc, 'problem', None) or exc}{where}"
+                         .replace("\n", " ")) from None
     return parse_spec(data, path.stem, path.resolve().parent)

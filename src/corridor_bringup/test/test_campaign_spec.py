@@ -61,10 +61,14 @@ def test_a_scene_path_is_relative_to_the_spec_file(tmp_path):
     ({"seeds": [1, 1]}, "seeds"),
     ({"resolution": "abc"}, "resolution 'abc'"),
     ({"resolution": "0x240"}, "resolution '0x240'"),
-    ({"duration": -5}, "duration '-5'"),
-    ({"vision_period": [0.5, 0]}, "vision_period '0'"),
+    ({"duration": -5}, "--duration -5.0: must be a positive"),
+    ({"vision_period": [0.5, 0]}, "vision_period=0_seed.*--vision-period 0.0: must be"),
+    ({"duration": 1, "vision_period": 5}, "--vision-period 5.0 is longer than --duration 1.0"),
+    ({"vision_period": [1, 0.005]}, "multiples of the odometry period"),
+    ({"params": {"vp_attitude_node:method": ["triads", "bogus"]}}, "method must be one of"),
+    ({"params": {"planner_node:step_m": ["far"]}}, "expected a float"),
     ({"params": {"vp_attitude_node:no_such": [1]}}, "has no parameter 'no_such'"),
-    ({"params": {"no_node:vp_threshold": [1]}}, "no node 'no_node'"),
+    ({"params": {"no_node:vp_threshold": [1]}}, "NODE one of"),
     ({"params": {"vp_threshold": [1]}}, "expected NODE:NAME"),
     ({"params": {"vp_attitude_node:vp_threshold": []}}, "distinct values"),
     ({"params": {"vp_attitude_node:vp_threshold": [{"a": 1}]}}, "expected a number"),
@@ -75,6 +79,14 @@ def test_a_scene_path_is_relative_to_the_spec_file(tmp_path):
 def test_a_bad_spec_is_refused_with_what_is_wrong(change, message):
     with pytest.raises(ValueError, match=message):
         parse_spec({**EXAMPLE_SPEC, **change}, "x", Path("."))
+
+
+@pytest.mark.parametrize("resolution, message", [("0x0", "'0x0'"), ("[320x240, 0x10]", "'0x10'"),
+                                                 ("0x100", "'0x100'")])
+def test_resolutions_are_read_as_written(tmp_path, resolution, message):
+    (tmp_path / "s.yaml").write_text(f"scenes: [test_turn]\nseeds: [0, 1]\nresolution: {resolution}\n")
+    with pytest.raises(ValueError, match=f"--resolution {message}"):
+        load_spec(tmp_path / "s.yaml")
 
 
 def test_a_spec_without_scenes_or_an_unreadable_one_is_refused(tmp_path):
