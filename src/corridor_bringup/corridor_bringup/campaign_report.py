@@ -3,7 +3,9 @@ report.md (per cell of the grid) and the distribution plots (no ROS).
 
 A flight succeeds when its supervisor exited 0 with the mission complete and no crash.
 The lateral deviation of a flight is its largest one (summary `max_lateral_deviation_m`),
-its attitude error the median over its accepted frames (`attitude_error_median_deg`).
+its attitude error the median over its accepted frames (`attitude_error_median_deg`). The
+figures of a flight that died or timed out (whatever its run wrote before it was stopped)
+are not a cell's: they are listed apart, and the cell's statistics leave them out.
 """
 from __future__ import annotations
 
@@ -15,7 +17,12 @@ from pathlib import Path
 
 import numpy as np
 
-from corridor_bringup.campaign_flight import OK
+from corridor_bringup.campaign_flight import DIED, OK, TIMEOUT
+
+EXCLUDED = (DIED, TIMEOUT)
+"""Statuses whose figures the cell statistics leave out."""
+FIGURES = ("sim_time_s", "distance_flown_m", "max_lateral_deviation_m", "vision_frames", "vision_rejected",
+           "attitude_error_median_deg")
 
 
 def _strict(v: object) -> object:
@@ -38,17 +45,19 @@ def _numbers(rows: Iterable[dict], key: str) -> np.ndarray:
 
 
 def cell_stats(rows: list[dict]) -> dict:
-    """Success rate, lateral deviation (median, p95), vision failure rate, attitude error of one cell."""
-    lateral, attitude, p99 = (_numbers(rows, k) for k in
+    """Success rate, lateral deviation (median, p95), vision failure rate, attitude error of one
+    cell; the figures from its flights that neither died nor timed out."""
+    counted = [r for r in rows if r["status"] not in EXCLUDED]
+    lateral, attitude, p99 = (_numbers(counted, k) for k in
                               ("max_lateral_deviation_m", "attitude_error_median_deg", "attitude_error_p99_deg"))
-    frames = int(_numbers(rows, "vision_frames").sum())
+    frames = int(_numbers(counted, "vision_frames").sum())
     return {
         "flights": len(rows),
         "failed": sum(r["status"] != OK for r in rows),
         "success_rate": sum(map(succeeded, rows)) / len(rows),
         "lateral_median_m": float(np.median(lateral)) if len(lateral) else None,
         "lateral_p95_m": float(np.percentile(lateral, 95)) if len(lateral) else None,
-        "vision_failure_rate": float(_numbers(rows, "vision_rejected").sum() / frames) if frames else None,
+        "vision_failure_rate": float(_numbers(counted, "vision_rejected").sum() / frames) if frames else None,
         "attitude_median_deg": float(np.median(attitude)) if len(attitude) else None,
         "attitude_p99_max_deg": float(p99.max()) if len(p99) else None,
     }
@@ -65,8 +74,13 @@ def _fmt(v: object, spec: str = ".3f") -> str:
     return "–" if v is None else format(v, spec) if isinstance(v, float) else str(v)
 
 
+def _link(path: str | None) -> str:
+    return f"[{path}]({path})" if path else "–"
+
+
 def report_md(rows: list[dict]) -> str:
-    """report.md: one table row per cell, then the flights that did not end with exit 0."""
+    """report.md: one table row per cell, every flight with its console log, then the figures
+    of the flights left out of the statistics."""
     lines = ["# Campaign report", "",
              (f"{len(rows)} flights, {sum(map(succeeded, rows))} successful (exit 0, mission complete, no crash); "
               "lateral deviation: each flight's largest; attitude error: each flight's median over its "
@@ -80,12 +94,15 @@ def report_md(rows: list[dict]) -> str:
                      f"{_fmt(s['lateral_median_m'])} | {_fmt(s['lateral_p95_m'])} | "
                      f"{_fmt(s['vision_failure_rate'], '.1%')} | {_fmt(s['attitude_median_deg'])} | "
                      f"{_fmt(s['attitude_p99_max_deg'])} |")
-    bad = [r for r in rows if r["status"] != OK]
-    if bad:
-        lines += ["", "## Flights that did not exit 0", "", "| flight | status | exit code | console log |",
-                  "|---|---|---|---|"]
-        lines += [f"| {r['flight']} | {r['status']} | {_fmt(r['exit_code'])} | {r.get('console_log') or '–'} |"
-                  for r in bad]
+    lines += ["", "## Flights", "", "| flight | status | exit code | console log |", "|---|---|---|---|"]
+    lines += [f"| {r['flight']} | {r['status']} | {_fmt(r['exit_code'])} | {_link(r.get('console_log'))} |"
+              for r in rows]
+    apart = [r for r in rows if r["status"] in EXCLUDED]
+    if apart:
+        lines += ["", "## Left out of the statistics (died or timed out)", "",
+                  "| flight | status | " + " | ".join(FIGURES) + " |", "|---|---|" + "---|" * len(FIGURES)]
+        lines += [f"| {r['flight']} | {r['status']} | " + " | ".join(_fmt(r.get(k)) for k in FIGURES) + " |"
+                  for r in apart]
     lines += ["", "Plots: `success_rate.png`, `lateral_deviation.png`, `attitude_error.png`.", ""]
     return "\n".join(lines)
 

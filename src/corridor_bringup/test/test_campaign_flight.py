@@ -127,6 +127,11 @@ def test_cell_statistics_and_the_report_by_number(tmp_path):
     crashed = row("a", mission_complete=False, crashed=True, max_lateral_deviation_m=1.5, vision_frames=10,
                   vision_rejected=0, attitude_error_median_deg=float("nan"), attitude_error_p99_deg=None)
     lost = row("b", status=DIED)
+    # a flight that timed out: its run's figures are listed apart, not counted
+    late = row("a", status=TIMEOUT, mission_complete=False, crashed=False, max_lateral_deviation_m=9.0,
+               vision_frames=100, vision_rejected=100, attitude_error_median_deg=9.0, attitude_error_p99_deg=99.0)
+    assert cell_stats(good + [crashed, late]) == {**cell_stats(good + [crashed]), "flights": 6, "failed": 1,
+                                                  "success_rate": pytest.approx(4 / 6)}
     s = cell_stats(good + [crashed])
     assert s["flights"] == 5 and s["failed"] == 0 and s["success_rate"] == pytest.approx(0.8)
     assert s["lateral_median_m"] == pytest.approx(0.3)
@@ -135,10 +140,11 @@ def test_cell_statistics_and_the_report_by_number(tmp_path):
     assert s["attitude_median_deg"] == pytest.approx(0.8) and s["attitude_p99_max_deg"] == pytest.approx(2.2)
     b = cell_stats([lost])
     assert b["success_rate"] == 0 and b["failed"] == 1 and b["lateral_median_m"] is None
-    md = report_md(good + [crashed, lost])
-    assert "| a | 5 | 0 | 80% | 0.300 | 1.280 | 8.0% | 0.800 | 2.200 |" in md
+    md = report_md(good + [crashed, lost, late])
+    assert "| a | 6 | 1 | 67% | 0.300 | 1.280 | 8.0% | 0.800 | 2.200 |" in md
     assert "| b | 1 | 1 | 0% | – | – | – | – | – |" in md
-    assert "| b_x | died | 2 | logs/b.log |" in md
+    assert "| b_x | died | 2 | [logs/b.log](logs/b.log) |" in md and md.count("[logs/a.log](logs/a.log)") == 6
+    assert "| a_x | timeout | – | – | 9.000 | 100 | 100 | 9.000 |" in md
     write_tables(tmp_path, good + [crashed, lost])
     rows = json.loads((tmp_path / "campaign.json").read_text())  # strict JSON: NaN written as null
     assert rows[4]["attitude_error_median_deg"] is None and len(rows) == 6
