@@ -90,7 +90,11 @@ def engine(address: str | None, workers: int | None) -> Iterator[tuple[Client, i
     SIGINT (a Ctrl-C on the terminal is the campaign's to handle)."""
     with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
         if address:
-            with Client(address) as client:
+            try:
+                client = Client(address)
+            except TypeError as e:  # distributed's word for a tls:// address without a TLS configuration
+                raise Refused(f"--address {address}: {e}") from None
+            with client:
                 failures = client.run_on_scheduler(_allowed_failures)
                 if failures != 0:
                     raise Refused(f"the scheduler at {address} retries a task whose worker is lost (allowed-failures "
