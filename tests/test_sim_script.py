@@ -60,5 +60,7 @@ def test_a_node_that_dies_exits_3(tmp_path):
             proc.kill()
     assert proc.returncode == 3, out
     assert b"vp_attitude_node died" in out
+    # its log tail has the supervisor's last words for it (the node was killed without a word)
+    assert b"[sim] vp_attitude_node ended with signal SIGKILL at sim time" in out
     summary = json.loads((tmp_path / "died" / "summary.json").read_text())
     assert summary["processes_died"] == ["vp_attitude_node"]

@@ -32,14 +32,11 @@ from corridor_bringup.processes import Child, start_nodes, stop
 from corridor_bringup.run_options import RunOptions, UsageError, parse
 from corridor_bringup.run_report import write_report, write_summary
 
-EXIT_OK, EXIT_CRASH, EXIT_USAGE, EXIT_DIED, EXIT_VISION = 0, 1, 2, 3, 4
+EXIT_OK, EXIT_CRASH, EXIT_USAGE, EXIT_DIED, EXIT_VISION, EXIT_SIGNAL = 0, 1, 2, 3, 4, 128
 MAX_TIMEOUT_SHARE = 0.1
 STOP_WAIT_S = 5.0
 """Wall seconds to wait, after mission complete, for the simulator to stop at the next
 vision instant."""
-
-
-EXIT_SIGNAL = 128
 
 
 class Interrupt:
