@@ -165,8 +165,10 @@ def fly(flight: Flight, root: str, out: str, timeout_s: float) -> dict:
     for d in ("flights", "logs", "records"):
         (out_p / d).mkdir(parents=True, exist_ok=True)
     if (out_p / STOP_MARKER).exists():
-        return {"flight": flight.name, "status": NOT_RUN, "exit_code": None, "error": "the campaign was stopping",
-                "console_log": None}
+        record = {"flight": flight.name, "status": NOT_RUN, "exit_code": None, "error": "the campaign was stopping",
+                  "console_log": None}
+        write_record(out_p, record)
+        return record
     for stale in (flights / flight.name, flights / f"{flight.name}-logs"):  # an unfinished earlier try
         shutil.rmtree(stale, ignore_errors=True)
     console = out_p / "logs" / f"{flight.name}.log"
