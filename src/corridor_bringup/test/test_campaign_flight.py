@@ -115,6 +115,14 @@ def test_a_flight_whose_supervisor_fails_at_once_is_recorded_with_its_log(tmp_pa
     assert record["node_logs"] is None  # refused before any node started: no node log, nothing left
 
 
+def test_a_flight_whose_task_starts_while_the_campaign_stops_is_not_run(tmp_path):
+    (tmp_path / campaign_flight.STOP_MARKER).touch()
+    record = fly(Flight("c", "test_turn", 0, (), ()), "/nowhere", str(tmp_path), 60.0)
+    assert record["status"] == campaign_flight.NOT_RUN
+    assert json.loads((tmp_path / "records" / "c_seed0.json").read_text()) == record
+    assert not (tmp_path / "logs" / "c_seed0.log").exists()  # nothing was started
+
+
 def row(cell: str, status: str = OK, **summary) -> dict:
     return {"cell": cell, "flight": f"{cell}_x", "status": status, "exit_code": 0 if status == OK else 2,
             "console_log": f"logs/{cell}.log", **summary}
