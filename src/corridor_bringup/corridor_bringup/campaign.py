@@ -290,13 +290,13 @@ def main(argv: list[str] | None = None) -> int:
     failed = sum(r["status"] != OK for r in table)
     print(json.dumps({"flights": len(table), "ok": len(table) - failed, "failed": failed}))
     print(f"[campaign] {', '.join(p.name for p in written)} in {out}")
-    left = sum(r["status"] != OK for r in table)
+    left = sum(previous(out, f) is None for f in spec.flights())  # what the same command would fly
     if failure is not None:
-        print(f"error: the engine failed: {failure}; {left} flights without a result, the same command flies "
+        print(f"error: the engine failed: {failure}; {left} flights unfinished, the same command flies "
               "them", file=sys.stderr)
         return EXIT_ENGINE
     if stop.signum is not None:
-        print(f"[campaign] {signal.Signals(stop.signum).name}: stopped; {left} flights without a result, the same "
+        print(f"[campaign] {signal.Signals(stop.signum).name}: stopped; {left} flights unfinished, the same "
               "command flies them", file=sys.stderr)
         return EXIT_SIGNAL + stop.signum
     return EXIT_OK
