@@ -165,7 +165,8 @@ def run_flights(client: Client, flights: list[Flight], window: int, root: Path, 
                 return
             if looked_at is None or now - looked_at > INTERRUPT_EVERY_S:
                 looked_at = now
-                client.run(interrupt_flights, [f.name for f in running.values()], on_error="ignore")
+                with suppress(OSError, CancelledError, TimeoutError):  # the scheduler gone too: outcome() says so
+                    client.run(interrupt_flights, [f.name for f in running.values()], on_error="ignore")
         done = [f for f in running if f.done()]
         if not done:
             time.sleep(POLL_S)
