@@ -10,7 +10,7 @@ import dask
 import pytest
 from distributed import Client, LocalCluster
 
-from corridor_bringup import campaign, domain_pool
+from corridor_bringup import campaign, campaign_engine, domain_pool
 from corridor_bringup.campaign_flight import DIED, OK
 from corridor_bringup.campaign_spec import parse_spec
 
@@ -62,10 +62,11 @@ def test_a_flight_whose_worker_fails_is_recorded_and_the_others_go_on(tmp_path, 
             raise RuntimeError("worker lost")
         return {"flight": flight.name, "status": OK, "exit_code": 0}
 
-    monkeypatch.setattr(campaign, "fly", fly)
+    monkeypatch.setattr(campaign_engine, "fly", fly)
     (tmp_path / "records").mkdir()
     with Client(processes=False, n_workers=1, threads_per_worker=1, dashboard_address=None) as client:
-        ended = dict(campaign.run_flights(client, spec.flights(), 1, tmp_path, tmp_path, 10.0, campaign.Stop()))
+        ended = dict(campaign_engine.run_flights(client, spec.flights(), 1, tmp_path, tmp_path, 10.0,
+                                                 campaign_engine.Stop()))
     assert [ended[f]["status"] for f in spec.flights()] == [OK, DIED, OK]
     assert ended[spec.flights()[1]]["error"] == "RuntimeError: worker lost"
     # the campaign's own record of it, as campaign.csv will say
@@ -86,15 +87,15 @@ def test_the_campaign_holds_its_callers_domain_so_no_flight_gets_it(monkeypatch)
 
 def test_a_scheduler_that_retries_a_lost_flight_is_refused():
     with LocalCluster(n_workers=1, processes=False, dashboard_address=None) as cluster:  # dask's default: 3 retries
-        with pytest.raises(campaign.Refused, match="allowed-failures 3"):
-            with campaign.engine(cluster.scheduler_address, None):
+        with pytest.raises(campaign_engine.Refused, match="allowed-failures 3"):
+            with campaign_engine.engine(cluster.scheduler_address, None):
                 pass
 
 
 def test_an_existing_cluster_takes_as_many_flights_as_it_has_threads():
     with dask.config.set({"distributed.scheduler.allowed-failures": 0}), \
             LocalCluster(n_workers=1, threads_per_worker=3, processes=False, dashboard_address=None) as cluster:
-        with campaign.engine(cluster.scheduler_address, None) as (client, window):
+        with campaign_engine.engine(cluster.scheduler_address, None) as (client, window):
             assert window == 3 and client.submit(sum, [1, 2]).result() == 3
-        with campaign.engine(cluster.scheduler_address, 2) as (_, window):
+        with campaign_engine.engine(cluster.scheduler_address, 2) as (_, window):
             assert window == 2

@@ -10,7 +10,7 @@ import pytest
 from distributed import LocalCluster
 from distributed.security import Security
 
-from corridor_bringup import campaign
+from corridor_bringup import campaign_engine
 
 pytestmark = pytest.mark.skipif(shutil.which("openssl") is None, reason="needs the openssl command")
 
@@ -45,14 +45,14 @@ def test_a_tls_scheduler_on_loopback_takes_the_campaign_and_refuses_a_client_wit
         client_tls = {"distributed.comm.tls.ca-file": pem["ca.pem"],
                       "distributed.comm.tls.client.cert": pem["node.pem"],
                       "distributed.comm.tls.client.key": pem["node.key"], "distributed.comm.require-encryption": True}
-        with dask.config.set(client_tls), campaign.engine(address, None) as (client, window):
+        with dask.config.set(client_tls), campaign_engine.engine(address, None) as (client, window):
             assert window == 1 and client.submit(sum, [1, 2, 3]).result() == 6
         without = {**client_tls, "distributed.comm.tls.client.cert": pem["self.pem"],
                    "distributed.comm.tls.client.key": pem["self.key"], "distributed.comm.timeouts.connect": "3s"}
         with dask.config.set(without), pytest.raises((OSError, TimeoutError)):
-            with campaign.engine(address, None):
+            with campaign_engine.engine(address, None):
                 pass
         plain = address.replace("tls://", "tcp://")
         with dask.config.set({"distributed.comm.timeouts.connect": "3s"}), pytest.raises((OSError, TimeoutError)):
-            with campaign.engine(plain, None):
+            with campaign_engine.engine(plain, None):
                 pass

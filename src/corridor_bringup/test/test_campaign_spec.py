@@ -62,7 +62,7 @@ def test_a_scene_path_is_relative_to_the_spec_file(tmp_path):
     ({"resolution": "abc"}, "resolution 'abc'"),
     ({"resolution": "0x240"}, "resolution '0x240'"),
     ({"duration": -5}, "--duration -5.0: must be a positive"),
-    ({"vision_period": [0.5, 0]}, "vision_period=0_seed.*--vision-period 0.0: must be"),
+    ({"vision_period": [0.5, 0]}, "--vision-period 0.0: must be a positive"),
     ({"duration": 1, "vision_period": 5}, "--vision-period 5.0 is longer than --duration 1.0"),
     ({"vision_period": [1, 0.005]}, "multiples of the odometry period"),
     ({"params": {"vp_attitude_node:method": ["triads", "bogus"]}}, "method must be one of"),
