@@ -15,8 +15,13 @@ from pathlib import Path
 
 from corridor_bringup.monitor import MonitorNode
 from corridor_bringup.run_options import RunOptions
+from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.contract import CAMERA_INFO, GROUND_TRUTH, IMAGE, ODOM, SETPOINT, VP_STATUS
+from fisheye_camera.lenses import IDEAL, load_lens
+from fisheye_camera.ros import yaml_defaults
 from fisheye_camera.share import share_dir
+from fisheye_render.camera_sim import render_cost
+from fisheye_render.lens_warp import source_model
 
 SETTLE_S = 1.0
 """After the simulator stops: time for what is in flight to arrive (a node that exits drops
@@ -40,6 +45,17 @@ class Child:
     log: Path
 
 
+def lockstep_timeout_s(opts: RunOptions) -> float:
+    """dynamics_node's ``lockstep_timeout_s`` (set for the default 640x480 render) stretched by the
+    render's pixels (`fisheye_render.camera_sim.render_cost`): a real lens's render is larger."""
+    base = float(yaml_defaults("quad_dynamics", "dynamics_node")["lockstep_timeout_s"])
+    if opts.lens == IDEAL:
+        source = FisheyeModel.default(opts.width, opts.height)
+    else:
+        source = source_model(load_lens(opts.lens))
+    return base * render_cost(source)
+
+
 def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:
     """Each node's parameters for this run (its params file holds the rest), then --param.
     The scene, the camera (size, lens, sensor) and the vision period are set here once and handed to every
@@ -57,7 +73,8 @@ def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:
         # A new participant's endpoints take a while to match every reader (the recorder has 11)
         # on a busy machine: a longer settle before t_0 than in-process tests need.
         "dynamics_node": {"scene": scene, "vision_period_s": period, "seed": opts.seed,
-                          "max_periods_per_callback": 10, "startup_settle_s": 3.0},
+                          "max_periods_per_callback": 10, "startup_settle_s": 3.0,
+                          "lockstep_timeout_s": round(lockstep_timeout_s(opts), 3)},
     }
     for exe, extra in opts.params.items():
         values[exe].update(extra)

@@ -22,8 +22,9 @@ from functools import cached_property
 import numpy as np
 
 LIFT_NEWTON_STEPS = 8
-"""Newton steps of `lift` on theta_d(theta) = rho, started at theta = rho: every published
-fisheye calibration tried converges to machine precision in 4 or fewer."""
+"""Newton steps of `lift` on theta_d(theta) = rho at most, started at theta = rho; they stop once no
+angle moves by more than LIFT_TOLERANCE_RAD (the profiles out to 100 deg: 4 to 6 steps)."""
+LIFT_TOLERANCE_RAD = 1e-14
 
 _MONOTONIC_SAMPLES = 4096
 
@@ -51,7 +52,8 @@ class FisheyeModel:
             return f"image size must be positive, got {self.width}x{self.height}"
         values = (self.fx, self.fy, self.cx, self.cy, *self.d)
         if not all(math.isfinite(v) for v in values):
-            return f"K and D must be finite, got fx {self.fx}, fy {self.fy}, cx {self.cx}, cy {self.cy}, D {list(self.d)}"
+            return (f"K and D must be finite, got fx {self.fx}, fy {self.fy}, cx {self.cx}, cy {self.cy}, "
+                    f"D {list(self.d)}")
         if self.fx <= 0.0 or self.fy <= 0.0:
             return f"focal lengths must be positive, got fx {self.fx}, fy {self.fy}"
         if self.rho_max <= 0.0:
@@ -140,13 +142,19 @@ class FisheyeModel:
         return min(self.fx, self.fy)
 
     @cached_property
+    def circle_radius_px(self) -> float:
+        """The image circle's semi-axis along u, pixels (along v: times fy / fx); min(W, H)/2 for the
+        seed's centred camera."""
+        if self.cx == (self.width - 1) / 2.0 and self.cy == (self.height - 1) / 2.0 and self.fx == self.fy:
+            return min(self.width, self.height) / 2.0
+        return self.fx * min((self.cx + 0.5) / self.fx, (self.width - 0.5 - self.cx) / self.fx,
+                             (self.cy + 0.5) / self.fy, (self.height - 0.5 - self.cy) / self.fy)
+
+    @property
     def rho_max(self) -> float:
         """theta_d of the image circle: the largest centred ellipse theta_d = const inside the image
         (pixel edges at -0.5 and W - 0.5); min(W, H)/(2 f) for the seed's camera."""
-        if self.is_ideal and self.cx == (self.width - 1) / 2.0 and self.cy == (self.height - 1) / 2.0:
-            return min(self.width, self.height) / 2.0 / self.fx
-        return min((self.cx + 0.5) / self.fx, (self.width - 0.5 - self.cx) / self.fx,
-                   (self.cy + 0.5) / self.fy, (self.height - 0.5 - self.cy) / self.fy)
+        return self.circle_radius_px / self.fx
 
     @cached_property
     def theta_max(self) -> float:
@@ -178,7 +186,10 @@ class FisheyeModel:
             return rho
         theta = rho.copy()
         for _ in range(LIFT_NEWTON_STEPS):
-            theta = theta - (self.theta_d(theta) - rho) / self.theta_d_slope(theta)
+            step = (self.theta_d(theta) - rho) / self.theta_d_slope(theta)
+            theta -= step
+            if not np.abs(step).max(initial=0.0) > LIFT_TOLERANCE_RAD:
+                break
         return theta
 
     def project(self, rays: np.ndarray) -> np.ndarray:
@@ -219,7 +230,7 @@ class FisheyeModel:
         pixels = np.asarray(pixels, dtype=float).reshape(-1, 2)
         if self.is_ideal:
             r = np.hypot(pixels[:, 0] - self.cx, pixels[:, 1] - self.cy)
-            radius = self.rho_max * self.fx
+            radius = self.circle_radius_px
             return r <= radius if margin_px <= 0.0 else r < radius - margin_px
         rho = self.normalized_radius(pixels)
         return rho <= self.rho_max if margin_px <= 0.0 else rho < self.rho_max - margin_px / self.f_min

@@ -16,6 +16,15 @@ from .lens_warp import LensWarp
 from .sensor import frame_rng, load_sensor
 
 ENCODINGS = ("rgb8", "mono8")
+REFERENCE_PIXELS = 640 * 480
+"""The render the run's timeouts are set for (render_node's render_timeout_s, dynamics_node's
+lockstep_timeout_s): the contract's default 640x480."""
+
+
+def render_cost(source: FisheyeModel) -> float:
+    """A render of ``source`` against the reference one, by pixels (never below 1): the factor the
+    run's timeouts are stretched by for a larger render."""
+    return max(1.0, source.width * source.height / REFERENCE_PIXELS)
 
 
 @dataclass(frozen=True)
@@ -54,6 +63,7 @@ class SimulatedCamera:
         else:
             self.warp = LensWarp(lens)
             self.source = self.warp.source
+        self.vignette = None if self.sensor is None else self.sensor.vignetting(self.warp.theta).astype(np.float32)
         self.last_develop_s = 0.0
 
     @property
@@ -73,6 +83,7 @@ class SimulatedCamera:
         elif self.settings.lens != IDEAL:
             image = self.warp.apply(image)
         if self.sensor is not None:
-            image = self.sensor.expose(image, self.warp.theta, self.warp.inside, frame_rng(self.settings.seed, stamp_ns))
+            rng = frame_rng(self.settings.seed, stamp_ns)
+            image = self.sensor.expose(image, self.vignette, self.warp.inside, rng)
         self.last_develop_s = time.perf_counter() - start
         return image
