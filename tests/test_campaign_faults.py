@@ -112,9 +112,10 @@ def test_losing_the_scheduler_is_an_engine_failure_and_the_rest_is_not_run(tmp_p
                                    "127.0.0.1", "--no-dashboard"], env=env, stdout=subprocess.DEVNULL,
                                   stderr=subprocess.DEVNULL)
         out = tmp_path / "out"
-        campaign = subprocess.Popen([CAMPAIGN, str(spec(tmp_path, "[0, 1, 2]")), "--address", address, "--workers",
-                                     "1", "--out", str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                    env=env, start_new_session=True)
+        # 8 s of sim time: a flight on a worker that outlives its scheduler ends soon by itself
+        campaign = subprocess.Popen([CAMPAIGN, str(spec(tmp_path, "[0, 1, 2]", duration=8)), "--address", address,
+                                     "--workers", "1", "--out", str(out)],
+                                    stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, start_new_session=True)
         wait_for_supervisor(tmp_path, "test_turn_seed0")
         scheduler.kill()
         _, err = campaign.communicate(timeout=180)
