@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
+from corridor_bringup import node_params
 from corridor_world.scene import Scene, load_scene
 from fisheye_camera.lenses import IDEAL, load_lens, profile_names
 from fisheye_camera.share import run_defaults
@@ -52,6 +53,9 @@ class RunOptions:
     foxglove: bool = False
     lens: str = "ideal"
     sensor: str = "clean"
+    flight_tmpdir: Path | None = None
+    """A campaign flight's own temporary folder: the run ends when its parent (the engine's
+    worker) is gone, and removes this folder at its end."""
 
     def nodes(self) -> tuple[tuple[str, str], ...]:
         """NODES, and with --foxglove the live view after the recorder."""
@@ -81,6 +85,17 @@ def parse_params(items: list[str]) -> dict[str, dict[str, str]]:
             raise UsageError(f"--param {item!r}: expected NODE:NAME:=VALUE, NODE one of {', '.join(names)}")
         out.setdefault(exe, {})[name] = value
     return out
+
+
+def check_params(params: dict[str, dict[str, str]], vision_period_s: float) -> dict[str, dict[str, str]]:
+    """Every node's overrides checked against its declared parameters (node_params), as ROS will
+    read them; the nodes without overrides are checked too (their periods against the vision period)."""
+    try:
+        checked = {exe: node_params.check(exe, pkg, params.get(exe, {}), vision_period_s)
+                   for exe, pkg in (*NODES, FOXGLOVE)}
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    return {exe: values for exe, values in checked.items() if values}
 
 
 def _positive(value: float, option: str) -> float:
@@ -129,8 +144,9 @@ def check(args: argparse.Namespace) -> RunOptions:
         raise UsageError(f"--name {name!r}: a folder name, without '/'")
     return RunOptions(scene_name=args.scene, scene=scene, seed=args.seed, duration_s=duration,
                       vision_period_s=period, width=width, height=height, out=Path(args.out), name=name,
-                      params=parse_params(args.param), startup_timeout_s=args.startup_timeout,
-                      run_node=args.run_node, foxglove=args.foxglove, lens=args.lens, sensor=args.sensor)
+                      params=check_params(parse_params(args.param), period), startup_timeout_s=args.startup_timeout,
+                      run_node=args.run_node, foxglove=args.foxglove, lens=args.lens, sensor=args.sensor,
+                      flight_tmpdir=Path(args.flight_tmpdir) if args.flight_tmpdir else None)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -161,6 +177,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--foxglove", action="store_true", help="serve the run live to the Foxglove app (foxglove_node)")
     p.add_argument("--startup-timeout", type=float, default=60.0, help="wall seconds for the nodes to come up")
     p.add_argument("--run-node", required=True, help=argparse.SUPPRESS)  # sim.sh passes scripts/run_node.sh
+    p.add_argument("--flight-tmpdir", default=None, help=argparse.SUPPRESS)  # campaign_flight: RunOptions.flight_tmpdir
     return p
 
 
