@@ -121,7 +121,9 @@ def run(opts: RunOptions, interrupt: Interrupt) -> int:
     # The nodes' temporary files die with the run; the domain stays held while a node lives.
     env = domain.env({**os.environ, "TMPDIR": str(work / "tmp")})
     progress = Progress()
-    rclpy.init(domain_id=domain.domain, signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
+    # Not sys.argv: rcl would read a --param NODE:NAME:=VALUE as a (deprecated) remap rule of its own.
+    rclpy.init(args=[sys.argv[0]], domain_id=domain.domain,
+               signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
     monitor = MonitorNode(progress)
     print(f"[sim] scene {opts.scene_name}, seed {opts.seed}, {opts.width}x{opts.height}, vision every "
           f"{opts.vision_period_s} s, up to {opts.duration_s} s of sim time; bag {bag}; ROS domain {domain.domain}",
