@@ -71,11 +71,15 @@ def assert_records_agree(out: Path) -> None:
         assert record["status"] == row["status"], (name, record, row)
 
 
+def local_campaign(tmp_path: Path, seeds: str, out: Path, stderr: int) -> subprocess.Popen:
+    """campaign.sh on a one-worker local cluster, in a session of its own (a terminal's process group)."""
+    return subprocess.Popen([CAMPAIGN, str(spec(tmp_path, seeds)), "--workers", "1", "--out", str(out)],
+                            stdout=subprocess.PIPE, stderr=stderr, env=campaign_env(tmp_path), start_new_session=True)
+
+
 def test_a_flight_dies_with_its_worker_and_leaves_nothing(tmp_path):
     out = tmp_path / "out"
-    proc = subprocess.Popen([CAMPAIGN, str(spec(tmp_path, "[0]")), "--workers", "1", "--out", str(out)],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=campaign_env(tmp_path),
-                            start_new_session=True)
+    proc = local_campaign(tmp_path, "[0]", out, subprocess.STDOUT)
     try:
         supervisor = wait_for_supervisor(tmp_path, "test_turn_seed0")
         worker = int(Path(f"/proc/{supervisor}/stat").read_text().rsplit(")", 1)[1].split()[1])
@@ -136,9 +140,7 @@ def test_losing_the_scheduler_is_an_engine_failure_and_the_rest_is_not_run(tmp_p
 
 def test_ctrl_c_stops_the_flights_writes_what_is_done_and_exits_130(tmp_path):
     out = tmp_path / "out"
-    proc = subprocess.Popen([CAMPAIGN, str(spec(tmp_path, "[0, 1]")), "--workers", "1", "--out", str(out)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=campaign_env(tmp_path),
-                            start_new_session=True)
+    proc = local_campaign(tmp_path, "[0, 1]", out, subprocess.PIPE)
     try:
         wait_for_supervisor(tmp_path, "test_turn_seed0")
         os.killpg(proc.pid, signal.SIGINT)  # as a terminal's Ctrl-C: the whole process group

@@ -107,7 +107,9 @@ def test_a_hung_renderer_times_out_is_killed_and_listed_and_its_povray_sleeps(tm
 
 
 def test_a_second_sigint_hurries_the_shutdown_and_the_run_still_ends_clean(tmp_path):
-    proc = subprocess.Popen([SIM, *SMALL, "--duration", "30", "--out", str(tmp_path / "bags"), "--name", "twice"],
+    # two_corridors: a mission long enough to be in flight at the first progress line on a fast machine
+    proc = subprocess.Popen([SIM, "--scene", "two_corridors", "--resolution", "320x240", "--duration", "120",
+                             "--out", str(tmp_path / "bags"), "--name", "twice"],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=sim_env(tmp_path))
     try:
         wait_for_line(proc, r"started dynamics_node", 120)

@@ -15,13 +15,10 @@ from pathlib import Path
 
 from corridor_bringup.monitor import MonitorNode
 from corridor_bringup.run_options import RunOptions
-from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.contract import CAMERA_INFO, GROUND_TRUTH, IMAGE, ODOM, SETPOINT, VP_STATUS
-from fisheye_camera.lenses import IDEAL, load_lens
 from fisheye_camera.ros import yaml_defaults
 from fisheye_camera.share import share_dir
-from fisheye_render.camera_sim import render_cost
-from fisheye_render.lens_warp import source_model
+from fisheye_render.camera_sim import CameraSettings, camera_lens, render_cost, render_source
 
 SETTLE_S = 1.0
 """After the simulator stops: time for what is in flight to arrive (a node that exits drops
@@ -49,11 +46,8 @@ def lockstep_timeout_s(opts: RunOptions) -> float:
     """dynamics_node's ``lockstep_timeout_s`` (set for the default 640x480 render) stretched by the
     render's pixels (`fisheye_render.camera_sim.render_cost`): a real lens's render is larger."""
     base = float(yaml_defaults("quad_dynamics", "dynamics_node")["lockstep_timeout_s"])
-    if opts.lens == IDEAL:
-        source = FisheyeModel.default(opts.width, opts.height)
-    else:
-        source = source_model(load_lens(opts.lens))
-    return base * render_cost(source)
+    lens = camera_lens(CameraSettings(lens=opts.lens, width=opts.width, height=opts.height))
+    return base * render_cost(render_source(lens))
 
 
 def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:

@@ -15,7 +15,7 @@ from corridor_bringup import node_params
 from corridor_world.scene import Scene, load_scene
 from fisheye_camera.lenses import IDEAL, load_lens, profile_names
 from fisheye_camera.share import run_defaults
-from fisheye_render.sensor import load_sensor
+from fisheye_render.sensor import CLEAN, load_sensor
 
 NODES = (("recorder_node", "corridor_bringup"), ("planner_node", "setpoint_planner"),
          ("vp_attitude_node", "vp_attitude"), ("render_node", "fisheye_render"), ("dynamics_node", "quad_dynamics"))
@@ -51,8 +51,8 @@ class RunOptions:
     startup_timeout_s: float
     run_node: str
     foxglove: bool = False
-    lens: str = "ideal"
-    sensor: str = "clean"
+    lens: str = IDEAL
+    sensor: str = CLEAN
     flight_tmpdir: Path | None = None
     """A campaign flight's own temporary folder: the run ends when its parent (the engine's
     worker) is gone, and removes this folder at its end."""

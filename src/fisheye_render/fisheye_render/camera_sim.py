@@ -12,8 +12,8 @@ from fisheye_camera.camera import FisheyeModel
 from fisheye_camera.lenses import IDEAL, Lens, load_lens
 from fisheye_camera.mount import R_BASE_CAM
 
-from .lens_warp import LensWarp
-from .sensor import frame_rng, load_sensor
+from .lens_warp import LensWarp, source_model
+from .sensor import CLEAN, frame_rng, load_sensor
 
 ENCODINGS = ("rgb8", "mono8")
 REFERENCE_PIXELS = 640 * 480
@@ -33,12 +33,24 @@ class CameraSettings:
     ``realistic`` or a YAML path), the output encoding, and the ideal lens's size and field."""
 
     lens: str = IDEAL
-    sensor: str = "clean"
+    sensor: str = CLEAN
     encoding: str = "rgb8"
     width: int = 640
     height: int = 480
     fov_deg: float = 185.0
     seed: int = 0
+
+
+def camera_lens(settings: CameraSettings) -> Lens:
+    """The run's lens: the ideal one of its size and field, or a profile's / calibration's."""
+    if settings.lens == IDEAL:
+        return Lens(IDEAL, FisheyeModel.default(settings.width, settings.height, settings.fov_deg), settings.fov_deg)
+    return load_lens(settings.lens)
+
+
+def render_source(lens: Lens) -> FisheyeModel:
+    """The ideal fisheye POV-Ray renders for ``lens``: the lens itself when ideal."""
+    return lens.model if lens.name == IDEAL else source_model(lens)
 
 
 class SimulatedCamera:
@@ -50,19 +62,11 @@ class SimulatedCamera:
             raise ValueError(f"encoding must be one of {', '.join(ENCODINGS)}, not {settings.encoding!r}")
         self.settings = settings
         self.sensor = load_sensor(settings.sensor)
-        if settings.lens == IDEAL:
-            ideal = FisheyeModel.default(settings.width, settings.height, settings.fov_deg)
-            lens = Lens(IDEAL, ideal, settings.fov_deg)
-        else:
-            lens = load_lens(settings.lens)
-        self.lens = lens
-        self.model = lens.model
-        if settings.lens == IDEAL:
-            self.warp = LensWarp(lens, source=self.model) if self.sensor is not None else None
-            self.source = self.model
-        else:
-            self.warp = LensWarp(lens)
-            self.source = self.warp.source
+        self.lens = camera_lens(settings)
+        self.model = self.lens.model
+        self.source = render_source(self.lens)
+        needs_warp = self.lens.name != IDEAL or self.sensor is not None
+        self.warp = LensWarp(self.lens, self.source) if needs_warp else None
         self.vignette = None if self.sensor is None else self.sensor.vignetting(self.warp.theta).astype(np.float32)
         self.last_develop_s = 0.0
 

@@ -32,12 +32,11 @@ def source_model(lens: Lens) -> FisheyeModel:
 
 
 class LensWarp:
-    """The map from the ideal source render (`source_model`, or the given one) to the lens's image,
-    and each lens pixel's ray angle."""
+    """The map from the ideal ``source`` render (`source_model`; the lens itself when ideal) to the
+    lens's image, and each lens pixel's ray angle."""
 
-    def __init__(self, lens: Lens, source: FisheyeModel | None = None) -> None:
-        self.lens = lens
-        self.source = source_model(lens) if source is None else source
+    def __init__(self, lens: Lens, source: FisheyeModel) -> None:
+        self.lens, self.source = lens, source
         m = lens.model
         v, u = np.mgrid[0:m.height, 0:m.width]
         rays = m.lift(np.column_stack([u.ravel(), v.ravel()]).astype(float))

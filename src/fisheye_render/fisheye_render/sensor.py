@@ -6,7 +6,7 @@ the sRGB transfer curve POV-Ray 3.7 writes (approximated by the power 2.2). Then
 
 1. vignetting: V(theta) = cos(theta / 2)^n of the pixel's ray angle;
 2. auto-exposure: the exposure scales the linear image so that its mean over the lens's field
-   collects ``ae_target`` of the full well (clamped to ``ae_range``): a frame-by-frame exposure
+   collects ``ae_target`` of the full well (clamped to ``ae_min`` .. ``ae_max``): a frame-by-frame exposure
    control that follows the scene's brightness;
 3. shot noise: electrons e = signal * full_well, plus sqrt(e) * N(0, 1) (the normal limit of the
    Poisson law, exact to well under a DN above ten electrons);

@@ -23,7 +23,7 @@ def _rays(max_deg: float) -> np.ndarray:
 @pytest.mark.parametrize("name, max_deg", [("t265", 79.0), ("tumvi", 93.0)])
 def test_warped_markers_land_where_the_lens_model_says(tmp_path, name, max_deg):
     lens = load_lens(name)
-    warp = LensWarp(lens)
+    warp = LensWarp(lens, source_model(lens))
     rays = _rays(max_deg)
     px = lens.model.project(rays)
     rays = rays[(px.min(axis=1) > 8) & (px[:, 0] < lens.model.width - 8) & (px[:, 1] < lens.model.height - 8)]
@@ -50,6 +50,7 @@ def test_the_source_render_magnifies_no_lens_pixel():
         assert (src.f >= radial - 1e-9).all() and (src.f >= tangential - 1e-9).all()
         assert src.f < 1.15 * radial.max()
         assert src.fov_rad == pytest.approx(math.radians(lens.field_deg), rel=1e-9)
-    warp = LensWarp(load_lens("t265"))
+    t265 = load_lens("t265")
+    warp = LensWarp(t265, source_model(t265))
     assert not warp.inside[0, 0] and warp.inside[400, 424]
     assert np.degrees(warp.theta[warp.inside].max()) <= 81.5 + 1e-4
