@@ -71,7 +71,8 @@ def frame(position, yaw: float = 0.0, noise_deg: float = 0.03, seed: int = 0, **
         normals.append(n)
         labels.append(label)
         rays.append(r)
-    lines = FrameLines(np.array(normals), np.array(labels), np.vstack(rays), np.array(owner), R_cam_world)
+    lines = FrameLines(np.array(normals), np.array(labels), np.vstack(rays), np.array(owner), R_cam_world,
+                       math.radians(0.385))
     return lines, cam, R_world_base @ R_BASE_CAM
 
 

@@ -30,7 +30,9 @@ import numpy as np
 
 from fisheye_camera.mount import R_BASE_CAM
 
+from . import junctions
 from .corridor_track import UNSEEN, CorridorParams, CorridorTracker
+from .junctions import Candidate
 
 __all__ = ["UNSEEN", "CorridorParams", "CorridorPose", "CorridorTracker", "FrameLines", "corridor_frame",
            "corridor_pose"]
@@ -63,17 +65,6 @@ class CorridorPose:
         return cls(axis, sign, nan, UNSEEN, nan, UNSEEN, nan, UNSEEN, nan, UNSEEN, 0, nan, UNSEEN, "none")
 
 
-@dataclass
-class Candidate:
-    """A junction candidate: its position in C relative to the camera and what it spans."""
-
-    position: float             # y of a side line, x of an across line, metres
-    variance: float
-    lo: float                   # inlier extent along the line, metres
-    hi: float
-    support: int
-
-
 def corridor_frame(R_cam_world: np.ndarray, R_base_cam: np.ndarray = R_BASE_CAM) -> tuple[np.ndarray, int, float]:
     """R_C_cam, the along axis and its sign: C's x is the horizontal world axis nearest the
     vehicle's forward direction (base x), C's z is world z."""
@@ -87,68 +78,6 @@ def corridor_frame(R_cam_world: np.ndarray, R_base_cam: np.ndarray = R_BASE_CAM)
     return R_C_world @ R_cam_world.T, axis, sign
 
 
-def _candidates(normals_C: np.ndarray, rays_C: np.ndarray, point_plane: np.ndarray, planes: np.ndarray,
-                family: int, floor: bool, h: float, p: CorridorParams) -> list[Candidate]:
-    """Long floor (z = -h) or ceiling (z = +h) lines of C direction `family` (0 along, 1 across)."""
-    other = 1 - family  # the horizontal coordinate that places the line
-    sin_min = math.sin(math.radians(p.min_depression_deg))
-    sigma = math.radians(p.line_sigma_deg)
-    out = []
-    for k in planes:
-        r = rays_C[point_plane == k]
-        r = r[r[:, 2] < -sin_min] if floor else r[r[:, 2] > sin_min]
-        n = normals_C[k]
-        if len(r) < 2 or abs(n[other]) < 1e-9:
-            continue
-        pos = (h if floor else -h) * n[2] / n[other]
-        along = r[:, family] * h / np.abs(r[:, 2])
-        if along.max() - along.min() >= p.min_length_m:
-            var = ((h * h + pos * pos) / h * sigma) ** 2
-            out.append(Candidate(float(pos), float(var), float(along.min()), float(along.max()), len(r)))
-    return out
-
-
-def _cluster(cands: list[Candidate], tol: float) -> Candidate:
-    """The support-weighted mean of the candidates within `tol` of the first (one physical line
-    seen as several segments), with the union of their extents."""
-    same = [c for c in cands if abs(c.position - cands[0].position) <= tol]
-    w = np.array([c.support for c in same], float)
-    return Candidate(float(np.average([c.position for c in same], weights=w)),
-                     float(np.average([c.variance for c in same], weights=w)),
-                     min(c.lo for c in same), max(c.hi for c in same), int(w.sum()))
-
-
-def _innermost(cands: list[Candidate], side: float, p: CorridorParams) -> Candidate | None:
-    """The junction of one side: the innermost long line coming near the camera."""
-    own = sorted((c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m and c.hi >= -p.near_m),
-                 key=lambda c: abs(c.position))
-    return _cluster(own, 0.5 * p.side_gate_m) if own else None
-
-
-def _end_wall(cands: list[Candidate], left: float, right: float, side_end: float | None,
-              tol: float) -> Candidate | None:
-    """The end wall's floor junction: of the across lines ahead spanning half the corridor, the
-    one nearest where the side junctions end (the corner; the nearest, if none was seen).
-
-    A skirting's top edge, taken for a floor line, lies beyond the wall by h / (h - its height),
-    5-15 % at flight heights. When the nearest line lies that far beyond the side junctions' end,
-    the floor junction itself was not resolved: the corner (the side junctions' end) is the end
-    wall, confirmed by the edge above it."""
-    half = 0.5 * (left - right)
-    wide = [c for c in cands if c.position > 0.0 and min(c.hi, left) - max(c.lo, right) >= half]
-    if not wide:
-        return None
-    ref = side_end if side_end is not None else 0.0
-    best = _cluster(sorted(wide, key=lambda c: abs(c.position - ref)), tol)
-    if side_end is not None and SKIRTING_RATIO[0] * side_end < best.position < SKIRTING_RATIO[1] * side_end:
-        return Candidate(side_end, best.variance, best.lo, best.hi, best.support)
-    return best
-
-
-SKIRTING_RATIO = (1.04, 1.15)
-"""An across line this many times the side junctions' end away is a skirting's top edge."""
-
-
 @dataclass(frozen=True)
 class FrameLines:
     """What the vision found in one frame, in the camera frame (the estimator's VpResult)."""
@@ -158,6 +87,7 @@ class FrameLines:
     rays: np.ndarray            # (N, 3) unit rays of the edge pixels
     point_plane: np.ndarray     # (N,) plane of each edge pixel, -1 none
     R_cam_world: np.ndarray     # the accepted attitude
+    pixel_rad: float            # angle of one pixel at the image centre (1/f)
     R_base_cam: np.ndarray = field(default_factory=lambda: R_BASE_CAM)  # the camera mount
 
 
@@ -173,14 +103,20 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     along_planes = np.flatnonzero(lines.labels == axis)
     across_planes = np.flatnonzero(lines.labels == 1 - axis)
     args = (n_C, rays_C, lines.point_plane)
-    floor_sides = _candidates(*args, along_planes, 0, True, h, p)
-    sides = {s: _innermost(floor_sides, s, p) for s in (1.0, -1.0)}
+    floor_sides = junctions.candidates(*args, along_planes, 0, True, h, p)
+    texture = junctions.floor_texture(rays_C, lines.point_plane, lines.labels, axis, h,
+                                      math.sin(math.radians(p.min_depression_deg)))
+    skirting = (tracker.skirting_m, h, lines.pixel_rad)
+    picks = {s: junctions.side_junction(floor_sides, s, p, texture, skirting) for s in (1.0, -1.0)}
+    sides = {s: pick.line for s, pick in picks.items()}
     seen = {s: c for s, c in sides.items()
             if c is not None and tracker.track(f"floor{s:+.0f}", 1, c.position, p.side_gate_m)}
-    lateral = _lateral(seen, h, height_var, tracker, _candidates(*args, along_planes, 0, False, 1.0, p))
+    lateral = _lateral(seen, h, height_var, tracker, junctions.candidates(*args, along_planes, 0, False, 1.0, p))
     left, right = _span(seen, tracker, lateral[0])
     side_end = max((c.hi for c in sides.values() if c is not None), default=None)
-    end = _end_wall(_candidates(*args, across_planes, 1, True, h, p), left, right, side_end, 0.5 * p.side_gate_m)
+    tracker.note_skirting([pick.skirting_m for pick in picks.values()])
+    across = junctions.candidates(*args, across_planes, 1, True, h, p)
+    end = junctions.end_wall(across, left, right, side_end, 0.5 * p.side_gate_m, skirting)
     if end is not None and not tracker.track("end", 0, end.position, p.end_gate_ratio * end.position):
         end = None
     end_var = end.variance + (end.position / h) ** 2 * height_var if end else UNSEEN
@@ -201,6 +137,8 @@ def _lateral(seen: dict, h: float, h_var: float, tracker: CorridorTracker,
     offset = _offset(seen, h, h_var, tracker, ceiling)
     if tracker.width is not None and abs(offset[0]) > 0.5 * tracker.width:
         return math.nan, UNSEEN, "none"
+    if math.isfinite(offset[0]):
+        tracker.place_walls(offset[0])
     return offset
 
 
@@ -212,21 +150,30 @@ not the corridor's walls (a line of the crossing corridor, a doorway's edge)."""
 def _offset(seen: dict, h: float, h_var: float, tracker: CorridorTracker,
             ceiling: list[Candidate]) -> tuple[float, float, str]:
     """Both floor junctions (and the width measured), else one and the tracked width, else the
-    two ceiling junctions (ratios in units of ceiling - h) and the tracked width, else unseen."""
-    W, W_var = tracker.width, tracker.width_var
+    two ceiling junctions (ratios in units of ceiling - h) and the tracked width, else unseen.
+
+    The width is one number per corridor: a pair narrower than the tracked width has furniture
+    on one side (its foot is a floor line a wall seems to stand on), and only the side still at
+    its tracked wall counts; a pair wider than it is the walls behind furniture seen first."""
+    W = tracker.width
     if 1.0 in seen and -1.0 in seen:
         yl, yr = seen[1.0], seen[-1.0]
         width = yl.position - yr.position
-        if W is not None and abs(width - W) > WIDTH_TOLERANCE * W:
+        if W is None or width >= (1.0 - WIDTH_TOLERANCE) * W:
+            if W is not None and width > (1.0 + WIDTH_TOLERANCE) * W:
+                tracker.reset_width()
+            tracker.update_width(width, yl.variance + yr.variance + (width / h) ** 2 * h_var)
+            mid = 0.5 * (yl.position + yr.position)
+            return -mid, 0.25 * (yl.variance + yr.variance) + (mid / h) ** 2 * h_var, "floor_pair"
+        seen = {s: c for s, c in seen.items() if tracker.at_wall(s, c.position)}
+        if len(seen) != 1:
             return math.nan, UNSEEN, "none"
-        tracker.update_width(width, yl.variance + yr.variance + (width / h) ** 2 * h_var)
-        mid = 0.5 * (yl.position + yr.position)
-        return -mid, 0.25 * (yl.variance + yr.variance) + (mid / h) ** 2 * h_var, "floor_pair"
+    W, W_var = tracker.width, tracker.width_var
     for s, name in ((1.0, "floor_left"), (-1.0, "floor_right")):
-        if s in seen and W is not None:
+        if s in seen and W is not None and tracker.at_wall(s, seen[s].position):
             c = seen[s]
             return s * 0.5 * W - c.position, c.variance + 0.25 * W_var + (c.position / h) ** 2 * h_var, name
-    cl, cr = (_innermost(ceiling, s, tracker.params) for s in (1.0, -1.0))
+    cl, cr = (junctions.innermost(ceiling, s, tracker.params) for s in (1.0, -1.0))
     if cl is not None and cr is not None and W is not None:
         ratio = (cl.position + cr.position) / (2.0 * (cl.position - cr.position))
         var = W * W * (cl.variance + cr.variance) / (cl.position - cr.position) ** 2 + ratio * ratio * W_var

@@ -72,7 +72,7 @@ class CorridorPublisher:
         R_odom_base = R_odom_cam @ self.R_base_cam.T
         p_cam = p_world_cam(R_odom_base, np.array([o.position.x, o.position.y, o.position.z]))
         lines = FrameLines(result.plane_normals, result.plane_labels, model.lift(result.edge_pixels),
-                           result.edge_plane, result.R_cam_world, self.R_base_cam)
+                           result.edge_plane, result.R_cam_world, math.radians(result.pixel_deg), self.R_base_cam)
         pose = corridor_pose(lines, p_cam, R_odom_cam, max(0.0, odom.pose.covariance[14]), self.tracker)
         self.pub.publish(corridor_message(header, pose))
         self.counts["lateral_seen"] += pose.lateral_source != "none"

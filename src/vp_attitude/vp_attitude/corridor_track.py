@@ -62,6 +62,17 @@ class CorridorTracker:
     width_var: float = UNSEEN
     key: tuple | None = None
     last_position: np.ndarray | None = None
+    skirtings: list = field(default_factory=list)
+
+    @property
+    def skirting_m(self) -> float:
+        """The skirting's height: the median of the side walls' measures so far, else SKIRTING_M."""
+        return float(np.median(self.skirtings)) if self.skirtings else SKIRTING_M
+
+    def note_skirting(self, heights: list[float | None]) -> None:
+        """Skirting heights measured in a frame (a side junction and its skirting's top edge)."""
+        self.skirtings += [s for s in heights if s is not None]
+        del self.skirtings[:-MAX_SKIRTINGS]
 
     def start_frame(self, key: tuple, R_C_odom: np.ndarray, p_odom_cam: np.ndarray) -> None:
         """Carry the tracks by the odometry displacement since the last frame; a new corridor
@@ -79,6 +90,21 @@ class CorridorTracker:
         """Whether this frame's pick for the line `name` agrees with the previous frames."""
         return self.tracks.setdefault(name, LineTrack(axis)).update(pick, gate)
 
+    def at_wall(self, side: float, position: float) -> bool:
+        """Whether a junction pick of `side` lies at that side's tracked wall (True before any)."""
+        wall = self.tracks.get(f"wall{side:+.0f}")
+        return wall is None or wall.value is None or abs(position - wall.value) <= self.params.side_gate_m
+
+    def place_walls(self, lateral: float) -> None:
+        """Both walls relative to the camera from a lateral offset and the tracked width."""
+        if self.width is not None:
+            for side in (1.0, -1.0):
+                self.tracks[f"wall{side:+.0f}"] = LineTrack(1, side * 0.5 * self.width - lateral)
+
+    def reset_width(self) -> None:
+        """Forget the tracked width: the walls seen so far were furniture's feet."""
+        self.width, self.width_var = None, UNSEEN
+
     def update_width(self, width: float, var: float) -> None:
         """Running inverse-variance mean of the measured widths, each frame weighing at least
         MIN_WIDTH_WEIGHT (a corridor after the turn may differ a little)."""
@@ -89,6 +115,12 @@ class CorridorTracker:
         self.width += w * (width - self.width)
         self.width_var = max(self.width_var * var / (self.width_var + var), w * w * var)
 
+
+SKIRTING_M = 0.1
+"""A skirting's height before any was measured, metres (a common board)."""
+
+MAX_SKIRTINGS = 50
+"""Measures of the skirting's height the tracker keeps (the building's skirting, over frames)."""
 
 MIN_WIDTH_WEIGHT = 0.1
 """Least weight of one frame's width in the tracked width."""

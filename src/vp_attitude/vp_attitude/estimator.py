@@ -109,9 +109,11 @@ def estimate_attitude(
 
 def line_planes(image: np.ndarray, model: FisheyeModel, params: VpParams, rng: np.random.Generator) -> VpResult:
     """Edges and projection planes (seed §3.1): the part independent of the prior and of the
-    vanishing-point thresholds, so a tuner can compute it once per frame. Reason
+    vanishing-point thresholds, so a tuner can compute it once per frame. The thresholds are
+    scaled to the image's focal length (`VpParams.at_focal`) here and in `attitude_from_planes`. Reason
     "size_mismatch" / "black_image", or "planes" for evidence `attitude_from_planes` goes on with."""
     t0 = time.perf_counter()
+    params = params.at_focal(model.f)
     gray = to_gray(image)
     if gray.shape != (model.height, model.width):
         return VpResult(accepted=False, reason="size_mismatch", ms=1e3 * (time.perf_counter() - t0))
@@ -146,6 +148,7 @@ def attitude_from_planes(
     t0 = time.perf_counter()
     if evidence.reason != "planes":
         return evidence
+    params = params.at_focal(1.0 / math.radians(evidence.pixel_deg))
     cov_prior = isotropic(params.default_prior_sigma_deg) if prior_cov is None else prior_cov
 
     def done(reason: str, **kw) -> VpResult:

@@ -6,6 +6,7 @@ share directory); this module reads them, it does not repeat them.
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -19,6 +20,14 @@ MOUNT_PARAMETER = "mount_rpy_deg"
 """The node's one parameter outside VpParams: the camera mount (R_base_cam), not a threshold."""
 METHODS: tuple[str, ...] = ("triads", "sequential")
 """Vanishing-direction search: orthogonal triads (default) or the seed's sequential scheme (§3.2)."""
+
+REFERENCE_F = 240.0 / math.radians(92.5)
+"""The focal length (px/rad) the YAML's thresholds are set for: the contract's 640x480 camera
+with its 185 deg image circle (INTERFACES.md "The camera")."""
+PIXEL_COUNTS = ("min_component_pixels", "min_plane_pixels")
+"""Thresholds counted in pixels along an edge (scale with f)."""
+PIXEL_ANGLES = ("plane_inlier_deg", "max_fit_rms_deg", "refine_threshold")
+"""Tolerances of a few pixels' angle (scale with 1 / f)."""
 
 
 def default_params_path() -> Path:
@@ -95,6 +104,18 @@ class VpParams:
         values = load_parameter_dict(path)
         values.pop(MOUNT_PARAMETER, None)
         return cls.from_dict(values)
+
+    def at_focal(self, f: float) -> VpParams:
+        """The thresholds for an image of focal length `f` (px/rad): the YAML's hold for the
+        reference camera (REFERENCE_F); a coarser image scales the pixel counts and margins down
+        and the angular tolerances up by f / REFERENCE_F, so that they stay the same in pixels.
+        A finer image keeps the reference thresholds (the renders' noise does not shrink)."""
+        k = min(1.0, f / REFERENCE_F)
+        if k == 1.0:
+            return self
+        return dataclasses.replace(self, **{n: max(1, round(getattr(self, n) * k)) for n in PIXEL_COUNTS},
+                                   rim_margin_px=self.rim_margin_px * k,
+                                   **{n: getattr(self, n) / k for n in PIXEL_ANGLES})
 
     def replace(self, **changes) -> VpParams:
         """A copy with some fields changed (types cast like from_dict)."""

@@ -1,0 +1,212 @@
+"""Which long floor line along the corridor is a side wall's floor junction (seed §3.1, §5.3).
+
+A wall stands on its junction: beyond the line (away from the corridor's centre) the camera
+sees the wall's foot, not floor. A painted lane line, a guide stripe or a rug's edge has floor
+on both sides. The floor's texture (the tile joints) shows as edge pixels that lie on no line
+along the corridor and on no vertical line; placed on the floor plane z = -h, they fill the
+bands on both sides of a marking, and only the inner band of a junction. A line whose inner
+band has no floor texture either (a dado rail or a window sill, placed on the floor far
+outside the wall) is no junction. Furniture against a wall stands on the floor too: its foot
+is told from the wall by the tracked width (corridor_track).
+
+A skirting's top edge, placed on the floor, lies outside its junction by h / (h - s), s the
+skirting's height; the pair measures s, which the end wall's model uses (corridor.py).
+Pure NumPy, no ROS.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .corridor_track import CorridorParams
+
+BAND_M = (0.06, 0.4)
+"""The bands beside a line, from this far to this far from it on the floor plane, metres (the
+floor tiles are 0.5 m: a band crosses a tile joint wherever it runs)."""
+
+BAND_ALONG_M = 4.0
+"""The bands run along the line's inliers, within this distance of the camera, metres."""
+
+MARKING_SHARE = 0.5
+"""A line with at least this share of its inner band's floor texture beyond it is a marking."""
+
+MIN_TEXTURE = 8
+"""Edge pixels a band needs to count as floor texture."""
+
+SKIRTING_RATIO = (1.03, 1.16)
+"""An along line this many times a junction's distance away, on its side, is the skirting's
+top edge (skirting heights 0.05-0.2 m at flight heights)."""
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """What the floor texture says of one line: 'junction', 'marking' or 'unknown'."""
+
+    kind: str
+    inner: int      # floor-texture pixels in the inner band
+    outer: int      # and in the outer band
+
+
+def floor_texture(rays_C: np.ndarray, point_plane: np.ndarray, labels: np.ndarray, along_label: int,
+                  h: float, min_depression: float) -> np.ndarray:
+    """(M, 2) floor-plane (x, y) in C of the edge pixels that may be floor texture: below the
+    horizon, on no line along the corridor and on no vertical line."""
+    plane_label = np.where(point_plane >= 0, labels[np.maximum(point_plane, 0)], -1)
+    keep = (rays_C[:, 2] < -min_depression) & (plane_label != along_label) & (plane_label != 2)
+    r = rays_C[keep]
+    return r[:, :2] * (h / -r[:, 2])[:, None]
+
+
+def verdict(position: float, lo: float, hi: float, texture_xy: np.ndarray) -> Verdict:
+    """Floor texture on both sides of the side line at y = `position` spanning x in [lo, hi]."""
+    side = 1.0 if position > 0.0 else -1.0
+    x0, x1 = max(lo, -BAND_ALONG_M), min(hi, BAND_ALONG_M)
+    d = side * (texture_xy[:, 1] - position)
+    on = (texture_xy[:, 0] >= x0) & (texture_xy[:, 0] <= x1)
+    inner = int(np.count_nonzero(on & (-d >= BAND_M[0]) & (-d <= BAND_M[1])))
+    outer = int(np.count_nonzero(on & (d >= BAND_M[0]) & (d <= BAND_M[1])))
+    if outer >= MIN_TEXTURE and outer >= MARKING_SHARE * inner:
+        return Verdict("marking", inner, outer)
+    if inner >= MIN_TEXTURE:
+        return Verdict("junction", inner, outer)
+    return Verdict("unknown", inner, outer)
+
+
+def is_skirting_of(top: float, junction: float) -> bool:
+    """Whether the line at `top` is the skirting's top edge of the junction at `junction` (same side)."""
+    ratio = top / junction if junction else 0.0
+    return SKIRTING_RATIO[0] < ratio < SKIRTING_RATIO[1]
+
+
+@dataclass
+class Candidate:
+    """A junction candidate: its position in C relative to the camera and what it spans."""
+
+    position: float             # y of a side line, x of an across line, metres
+    variance: float
+    lo: float                   # inlier extent along the line, metres
+    hi: float
+    support: int
+
+
+def candidates(normals_C: np.ndarray, rays_C: np.ndarray, point_plane: np.ndarray, planes: np.ndarray,
+                family: int, floor: bool, h: float, p: CorridorParams) -> list[Candidate]:
+    """Long floor (z = -h) or ceiling (z = +h) lines of C direction `family` (0 along, 1 across)."""
+    other = 1 - family  # the horizontal coordinate that places the line
+    sin_min = math.sin(math.radians(p.min_depression_deg))
+    sigma = math.radians(p.line_sigma_deg)
+    out = []
+    for k in planes:
+        r = rays_C[point_plane == k]
+        r = r[r[:, 2] < -sin_min] if floor else r[r[:, 2] > sin_min]
+        n = normals_C[k]
+        if len(r) < 2 or abs(n[other]) < 1e-9:
+            continue
+        pos = (h if floor else -h) * n[2] / n[other]
+        along = r[:, family] * h / np.abs(r[:, 2])
+        if along.max() - along.min() >= p.min_length_m:
+            var = ((h * h + pos * pos) / h * sigma) ** 2
+            out.append(Candidate(float(pos), float(var), float(along.min()), float(along.max()), len(r)))
+    return out
+
+
+def _cluster(cands: list[Candidate], tol: float) -> Candidate:
+    """The support-weighted mean of the candidates within `tol` of the first (one physical line
+    seen as several segments), with the union of their extents."""
+    same = [c for c in cands if abs(c.position - cands[0].position) <= tol]
+    w = np.array([c.support for c in same], float)
+    return Candidate(float(np.average([c.position for c in same], weights=w)),
+                     float(np.average([c.variance for c in same], weights=w)),
+                     min(c.lo for c in same), max(c.hi for c in same), int(w.sum()))
+
+
+def physical_lines(cands: list[Candidate], tol: float) -> list[Candidate]:
+    """The physical lines among candidates, nearest the camera first (see `_cluster`)."""
+    rest, out = sorted(cands, key=lambda c: abs(c.position)), []
+    while rest:
+        out.append(_cluster(rest, tol))
+        rest = [c for c in rest if abs(c.position - rest[0].position) > tol]
+    return out
+
+
+def innermost(cands: list[Candidate], side: float, p: CorridorParams) -> Candidate | None:
+    """The innermost long line of one side coming near the camera."""
+    own = physical_lines([c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m and c.hi >= -p.near_m],
+                 0.5 * p.side_gate_m)
+    return own[0] if own else None
+
+
+@dataclass(frozen=True)
+class SidePick:
+    """One side's junction pick, the markings passed over, and the skirting's height if its top was seen."""
+
+    line: Candidate | None
+    markings: int
+    skirting_m: float | None
+
+
+def side_junction(cands: list[Candidate], side: float, p: CorridorParams, texture: np.ndarray,
+              skirting: tuple[float, float, float]) -> SidePick:
+    """The side's floor junction (junctions.py): of the long lines coming near the camera, the
+    innermost that is not a marking (a skirting's or a dado's top edge lies outside it once
+    assumed on the floor); the skirting's height if its top edge was seen too. Where the
+    skirting (height s, camera height h, pixel angle: `skirting`) spans fewer than RESOLVED_PX
+    pixels its foot and top merge into the top edge, which is placed back at its foot."""
+    own = physical_lines([c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m and c.hi >= -p.near_m],
+                 0.5 * p.side_gate_m)
+    kept = [c for c in own if verdict(c.position, c.lo, c.hi, texture).kind != "marking"]
+    if not kept:
+        return SidePick(None, len(own), None)
+    line, (s, h, pixel) = kept[0], skirting
+    top = next((c for c in kept[1:] if is_skirting_of(c.position, line.position)), None)
+    if top is not None:
+        return SidePick(line, len(own) - len(kept), h * (1.0 - line.position / top.position))
+    if _skirting_px(s, h, line.position, pixel) < RESOLVED_PX:
+        line = Candidate(line.position * (h - s) / h, line.variance, line.lo, line.hi, line.support)
+    return SidePick(line, len(own) - len(kept), None)
+
+
+def _skirting_px(s: float, h: float, distance: float, pixel: float) -> float:
+    """Pixels the skirting (height s) spans on a wall `distance` away (camera height h)."""
+    return s * abs(distance) / (distance * distance + h * h) / pixel
+
+
+def end_wall(cands: list[Candidate], left: float, right: float, side_end: float | None, tol: float,
+              skirting: tuple[float, float, float]) -> Candidate | None:
+    """The end wall's floor junction: of the across lines ahead spanning half the corridor, the
+    one nearest where the side junctions end (the corner; the nearest, if none was seen).
+
+    The skirting (`skirting`: its height s, the camera's height h, the pixel's angle) shows as a
+    second line h / (h - s) farther once assumed on the floor; the blur pushes both edges of its
+    thin band apart by a fraction of a pixel, so a pair is placed by its mean depression, which
+    is the skirting's middle, s / 2 up. Where the skirting spans fewer than RESOLVED_PX pixels
+    the two merge into its top edge, placed back at its foot. A line alone that far beyond the
+    side junctions' end is a top edge whose foot was not resolved: the corner is the end wall."""
+    half = 0.5 * (left - right)
+    wide = physical_lines([c for c in cands if c.position > 0.0 and min(c.hi, left) - max(c.lo, right) >= half], tol)
+    if not wide:
+        return None
+    ref = side_end if side_end is not None else 0.0
+    best = min(wide, key=lambda c: abs(c.position - ref))
+    s, h, pixel = skirting
+    pair = [c for c in wide if PAIR_RATIO[0] < c.position / best.position < PAIR_RATIO[1]
+            or PAIR_RATIO[0] < best.position / c.position < PAIR_RATIO[1]]
+    if pair:
+        near, far = sorted((best.position, pair[0].position))
+        middle = 0.5 * (math.atan2(h, near) + math.atan2(h, far))
+        return Candidate((h - 0.5 * s) / math.tan(middle), best.variance, best.lo, best.hi, best.support)
+    if _skirting_px(s, h, best.position, pixel) < RESOLVED_PX:
+        return Candidate(best.position * (h - s) / h, best.variance, best.lo, best.hi, best.support)
+    if side_end is not None and is_skirting_of(best.position, side_end):
+        return Candidate(side_end, best.variance, best.lo, best.hi, best.support)
+    return best
+
+
+PAIR_RATIO = (1.03, 1.25)
+"""Two across lines this many times apart are the skirting's foot and top (the skirting's h / (h - s)
+with its edges pushed apart by the blur)."""
+
+RESOLVED_PX = 3.0
+"""A skirting seen this many pixels high or more shows its foot and its top as two lines."""
