@@ -33,6 +33,7 @@ from fisheye_camera.mount import R_BASE_CAM
 from . import junctions
 from .corridor_track import UNSEEN, CorridorParams, CorridorTracker
 from .junctions import Candidate
+from .params import REFERENCE_F
 
 __all__ = ["UNSEEN", "CorridorParams", "CorridorPose", "CorridorTracker", "FrameLines", "corridor_frame",
            "corridor_pose"]
@@ -106,17 +107,20 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     floor_sides = junctions.candidates(*args, along_planes, 0, True, h, p)
     texture = junctions.floor_texture(rays_C, lines.point_plane, lines.labels, axis, h,
                                       math.sin(math.radians(p.min_depression_deg)))
-    skirting = (tracker.skirting_m, h, lines.pixel_rad)
-    picks = {s: junctions.side_junction(floor_sides, s, p, texture, skirting) for s in (1.0, -1.0)}
+    skirting = (tracker.skirting_m, h, lines.pixel_rad, tracker.skirting_measured)
+    min_texture = max(1, round(junctions.MIN_TEXTURE * min(1.0, 1.0 / (lines.pixel_rad * REFERENCE_F))))
+    picks = {s: junctions.side_junction(floor_sides, s, p, texture, min_texture, skirting) for s in (1.0, -1.0)}
     sides = {s: pick.line for s, pick in picks.items()}
     seen = {s: c for s, c in sides.items()
             if c is not None and tracker.track(f"floor{s:+.0f}", 1, c.position, p.side_gate_m)}
-    lateral = _lateral(seen, h, height_var, tracker, junctions.candidates(*args, along_planes, 0, False, 1.0, p))
+    solid = all(picks[s].solid for s in seen)
+    lateral = _lateral(seen, solid, h, height_var, tracker,
+                       junctions.candidates(*args, along_planes, 0, False, 1.0, p))
     left, right = _span(seen, tracker, lateral[0])
     side_end = max((c.hi for c in sides.values() if c is not None), default=None)
     tracker.note_skirting([pick.skirting_m for pick in picks.values()])
     across = junctions.candidates(*args, across_planes, 1, True, h, p)
-    end = junctions.end_wall(across, left, right, side_end, 0.5 * p.side_gate_m, skirting)
+    end = junctions.end_wall(across, left, right, side_end, 0.5 * p.side_gate_m, skirting[:3])
     if end is not None and not tracker.track("end", 0, end.position, p.end_gate_ratio * end.position):
         end = None
     end_var = end.variance + (end.position / h) ** 2 * height_var if end else UNSEEN
@@ -130,11 +134,11 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
         lateral_source=lateral[2])
 
 
-def _lateral(seen: dict, h: float, h_var: float, tracker: CorridorTracker,
+def _lateral(seen: dict, solid: bool, h: float, h_var: float, tracker: CorridorTracker,
              ceiling: list[Candidate]) -> tuple[float, float, str]:
     """Offset from the centre line (+ left) and its variance (see `_offset`); unseen if it
     would put the camera outside the corridor."""
-    offset = _offset(seen, h, h_var, tracker, ceiling)
+    offset = _offset(seen, solid, h, h_var, tracker, ceiling)
     if tracker.width is not None and abs(offset[0]) > 0.5 * tracker.width:
         return math.nan, UNSEEN, "none"
     if math.isfinite(offset[0]):
@@ -142,26 +146,33 @@ def _lateral(seen: dict, h: float, h_var: float, tracker: CorridorTracker,
     return offset
 
 
+WIDER_FRAMES = 3
+"""Consecutive frames a wider pair of solid junctions is seen before the width restarts from it."""
+
 WIDTH_TOLERANCE = 0.1
 """Two floor junctions whose width differs from the tracked one by more than this share are
 not the corridor's walls (a line of the crossing corridor, a doorway's edge)."""
 
 
-def _offset(seen: dict, h: float, h_var: float, tracker: CorridorTracker,
+def _offset(seen: dict, solid: bool, h: float, h_var: float, tracker: CorridorTracker,
             ceiling: list[Candidate]) -> tuple[float, float, str]:
     """Both floor junctions (and the width measured), else one and the tracked width, else the
     two ceiling junctions (ratios in units of ceiling - h) and the tracked width, else unseen.
 
-    The width is one number per corridor: a pair narrower than the tracked width has furniture
-    on one side (its foot is a floor line a wall seems to stand on), and only the side still at
-    its tracked wall counts; a pair wider than it is the walls behind furniture seen first."""
+    The width is one number per corridor: a pair of another width has furniture on one side (its
+    foot is a floor line a wall seems to stand on) or a line that is not the wall, and only the
+    side still at its tracked wall counts. A wider pair of solid junctions (`solid`: floor inside
+    them and none beyond) that persists for WIDER_FRAMES frames is the walls behind furniture
+    that was seen first: the width restarts from it."""
     W = tracker.width
     if 1.0 in seen and -1.0 in seen:
         yl, yr = seen[1.0], seen[-1.0]
         width = yl.position - yr.position
-        if W is None or width >= (1.0 - WIDTH_TOLERANCE) * W:
-            if W is not None and width > (1.0 + WIDTH_TOLERANCE) * W:
-                tracker.reset_width()
+        wider = W is not None and width > (1.0 + WIDTH_TOLERANCE) * W
+        if wider and tracker.wider_pair(width if solid else None) >= WIDER_FRAMES:
+            tracker.reset_width()
+            W = None
+        if W is None or abs(width - W) <= WIDTH_TOLERANCE * W:
             tracker.update_width(width, yl.variance + yr.variance + (width / h) ** 2 * h_var)
             mid = 0.5 * (yl.position + yr.position)
             return -mid, 0.25 * (yl.variance + yr.variance) + (mid / h) ** 2 * h_var, "floor_pair"

@@ -63,11 +63,17 @@ class CorridorTracker:
     key: tuple | None = None
     last_position: np.ndarray | None = None
     skirtings: list = field(default_factory=list)
+    wider: list = field(default_factory=list)
 
     @property
     def skirting_m(self) -> float:
         """The skirting's height: the median of the side walls' measures so far, else SKIRTING_M."""
         return float(np.median(self.skirtings)) if self.skirtings else SKIRTING_M
+
+    @property
+    def skirting_measured(self) -> bool:
+        """Whether the skirting's height is known (MIN_SKIRTINGS measures)."""
+        return len(self.skirtings) >= MIN_SKIRTINGS
 
     def note_skirting(self, heights: list[float | None]) -> None:
         """Skirting heights measured in a frame (a side junction and its skirting's top edge)."""
@@ -101,9 +107,18 @@ class CorridorTracker:
             for side in (1.0, -1.0):
                 self.tracks[f"wall{side:+.0f}"] = LineTrack(1, side * 0.5 * self.width - lateral)
 
+    def wider_pair(self, width: float | None) -> int:
+        """Consecutive frames (this one included) with a pair of solid junctions wider than the
+        tracked width, agreeing with each other within the side gate; None: not this frame."""
+        if width is None or (self.wider and abs(width - self.wider[-1]) > self.params.side_gate_m):
+            self.wider = []
+        if width is not None:
+            self.wider.append(width)
+        return len(self.wider)
+
     def reset_width(self) -> None:
         """Forget the tracked width: the walls seen so far were furniture's feet."""
-        self.width, self.width_var = None, UNSEEN
+        self.width, self.width_var, self.wider = None, UNSEEN, []
 
     def update_width(self, width: float, var: float) -> None:
         """Running inverse-variance mean of the measured widths, each frame weighing at least
@@ -118,6 +133,9 @@ class CorridorTracker:
 
 SKIRTING_M = 0.1
 """A skirting's height before any was measured, metres (a common board)."""
+
+MIN_SKIRTINGS = 5
+"""Measures of the skirting's height before its top edge is looked for at h / (h - s) only."""
 
 MAX_SKIRTINGS = 50
 """Measures of the skirting's height the tracker keeps (the building's skirting, over frames)."""

@@ -26,14 +26,18 @@ BAND_M = (0.06, 0.4)
 """The bands beside a line, from this far to this far from it on the floor plane, metres (the
 floor tiles are 0.5 m: a band crosses a tile joint wherever it runs)."""
 
-BAND_ALONG_M = 4.0
-"""The bands run along the line's inliers, within this distance of the camera, metres."""
+BAND_ALONG_M = 3.0
+"""The bands run along the line within this distance of the camera, metres."""
 
-MARKING_SHARE = 0.5
+MARKING_SHARE = 0.2
 """A line with at least this share of its inner band's floor texture beyond it is a marking."""
 
-MIN_TEXTURE = 8
-"""Edge pixels a band needs to count as floor texture."""
+MIN_TEXTURE = 12
+"""Edge pixels a band needs to count as floor texture, at the reference focal length (params.py
+REFERENCE_F; in proportion to f below it: an edge's pixels)."""
+
+SKIRTING_TOLERANCE = 0.015
+"""Once the skirting's height is measured, its top edge lies within this share of h / (h - s)."""
 
 SKIRTING_RATIO = (1.03, 1.16)
 """An along line this many times a junction's distance away, on its side, is the skirting's
@@ -59,17 +63,17 @@ def floor_texture(rays_C: np.ndarray, point_plane: np.ndarray, labels: np.ndarra
     return r[:, :2] * (h / -r[:, 2])[:, None]
 
 
-def verdict(position: float, lo: float, hi: float, texture_xy: np.ndarray) -> Verdict:
-    """Floor texture on both sides of the side line at y = `position` spanning x in [lo, hi]."""
+def verdict(position: float, texture_xy: np.ndarray, min_texture: int) -> Verdict:
+    """Floor texture on both sides of the side line at y = `position`, within BAND_ALONG_M of the
+    camera along it (a wall stands on its junction everywhere; `min_texture`: see MIN_TEXTURE)."""
     side = 1.0 if position > 0.0 else -1.0
-    x0, x1 = max(lo, -BAND_ALONG_M), min(hi, BAND_ALONG_M)
     d = side * (texture_xy[:, 1] - position)
-    on = (texture_xy[:, 0] >= x0) & (texture_xy[:, 0] <= x1)
+    on = np.abs(texture_xy[:, 0]) <= BAND_ALONG_M
     inner = int(np.count_nonzero(on & (-d >= BAND_M[0]) & (-d <= BAND_M[1])))
     outer = int(np.count_nonzero(on & (d >= BAND_M[0]) & (d <= BAND_M[1])))
-    if outer >= MIN_TEXTURE and outer >= MARKING_SHARE * inner:
+    if outer >= min_texture and outer >= MARKING_SHARE * inner:
         return Verdict("marking", inner, outer)
-    if inner >= MIN_TEXTURE:
+    if inner >= min_texture:
         return Verdict("junction", inner, outer)
     return Verdict("unknown", inner, outer)
 
@@ -140,32 +144,45 @@ def innermost(cands: list[Candidate], side: float, p: CorridorParams) -> Candida
 
 @dataclass(frozen=True)
 class SidePick:
-    """One side's junction pick, the markings passed over, and the skirting's height if its top was seen."""
+    """One side's junction pick (`solid`: floor inside it and none beyond), the markings passed
+    over, and the skirting's height if its top edge was seen too."""
 
     line: Candidate | None
+    solid: bool
     markings: int
     skirting_m: float | None
 
 
-def side_junction(cands: list[Candidate], side: float, p: CorridorParams, texture: np.ndarray,
-              skirting: tuple[float, float, float]) -> SidePick:
-    """The side's floor junction (junctions.py): of the long lines coming near the camera, the
-    innermost that is not a marking (a skirting's or a dado's top edge lies outside it once
-    assumed on the floor); the skirting's height if its top edge was seen too. Where the
-    skirting (height s, camera height h, pixel angle: `skirting`) spans fewer than RESOLVED_PX
-    pixels its foot and top merge into the top edge, which is placed back at its foot."""
-    own = physical_lines([c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m and c.hi >= -p.near_m],
-                 0.5 * p.side_gate_m)
-    kept = [c for c in own if verdict(c.position, c.lo, c.hi, texture).kind != "marking"]
+def side_junction(cands: list[Candidate], side: float, p: CorridorParams, texture: np.ndarray, min_texture: int,
+                  skirting: tuple[float, float, float, bool]) -> SidePick:
+    """The side's floor junction. A wall is told by its skirting first, once the skirting's height
+    is measured: of the long lines coming near the camera, the innermost with the skirting's top
+    edge beside it (`skirting`: its height s, whether measured, the camera's height h and the
+    pixel's angle); else by the floor texture (and the skirting is measured on such a pick):
+    markings dropped, the innermost with floor inside it only (a dado's top edge lies outside it
+    once assumed on the floor); else the innermost the texture says nothing of (a floor without
+    visible joints). Where the skirting spans fewer than RESOLVED_PX pixels its foot and top merge
+    into the top edge, which is placed back at its foot."""
+    own = physical_lines([c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m
+                          and c.hi >= -p.near_m], 0.5 * p.side_gate_m)
+    s, h, pixel, measured = skirting
+    window = h / (h - s) * (1.0 - SKIRTING_TOLERANCE), h / (h - s) * (1.0 + SKIRTING_TOLERANCE)
+    for c in own if measured else ():
+        top = next((t for t in own if window[0] < t.position / c.position < window[1]), None)
+        if top is not None:
+            return SidePick(c, True, 0, h * (1.0 - c.position / top.position))
+    kinds = [verdict(c.position, texture, min_texture).kind for c in own]
+    kept = [(c, k) for c, k in zip(own, kinds) if k != "marking"]
+    solid = [c for c, k in kept if k == "junction"]
     if not kept:
-        return SidePick(None, len(own), None)
-    line, (s, h, pixel) = kept[0], skirting
-    top = next((c for c in kept[1:] if is_skirting_of(c.position, line.position)), None)
+        return SidePick(None, False, len(own), None)
+    line = (solid or [kept[0][0]])[0]
+    top = next((t for t, _ in kept if solid and is_skirting_of(t.position, line.position)), None)
     if top is not None:
-        return SidePick(line, len(own) - len(kept), h * (1.0 - line.position / top.position))
+        return SidePick(line, True, len(own) - len(kept), h * (1.0 - line.position / top.position))
     if _skirting_px(s, h, line.position, pixel) < RESOLVED_PX:
         line = Candidate(line.position * (h - s) / h, line.variance, line.lo, line.hi, line.support)
-    return SidePick(line, len(own) - len(kept), None)
+    return SidePick(line, bool(solid), len(own) - len(kept), None)
 
 
 def _skirting_px(s: float, h: float, distance: float, pixel: float) -> float:
