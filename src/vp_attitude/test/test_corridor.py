@@ -21,31 +21,42 @@ from vp_attitude.corridor import (
 
 W, END, OPEN = 2.4, 40.0, 37.6      # corridor width, end wall, near edge of the left opening (world x)
 SKIRT_IN, SKIRT_UP = 0.015, 0.10    # a skirting board's top edge: 1.5 cm out of the wall, 10 cm up
+CABINET = 0.45                      # a cabinet's depth
 CONFIG = Path(__file__).resolve().parents[1] / "config" / "corridor.yaml"
 PARAMS = CorridorParams(**yaml.safe_load(CONFIG.read_text())
                         ["vp_attitude_node"]["ros__parameters"]["corridor"])
 
 
 def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: bool = True,
-                   end_wall: bool = True, end_junction: bool = True) -> list:
-    """(start, end, label) world segments of a corridor along x that turns left at its end."""
+                   end_wall: bool = True, end_junction: bool = True, marking: bool = False,
+                   cabinet: tuple[float, float] | None = None) -> list:
+    """(start, end, label) world segments of a corridor along x that turns left at its end.
+    `marking`: a painted stripe 6 cm wide, 0.3 m inside the left wall; `cabinet`: (x0, x1) of a
+    cabinet 0.45 m deep along the left wall, hiding its junction, skirting and the floor there."""
     half = W / 2
     segs = []
     for side, on in ((1.0, left_wall), (-1.0, right_wall)):
         stop = OPEN if side > 0 else END
-        if on:
-            segs.append(([-5.0, side * half, 0.0], [stop, side * half, 0.0], 0))
-            segs.append(([-5.0, side * (half - SKIRT_IN), SKIRT_UP], [stop, side * (half - SKIRT_IN), SKIRT_UP], 0))
-            segs.append(([-5.0, side * half, 1.0], [stop, side * half, 1.0], 0))           # dado rail
+        spans = [(-5.0, stop)]
+        if cabinet is not None and side > 0:
+            spans = [(-5.0, cabinet[0]), (cabinet[1], stop)]
+            segs.append(([cabinet[0], half - CABINET, 0.0], [cabinet[1], half - CABINET, 0.0], 0))
+        for a, b in spans if on else ():
+            segs.append(([a, side * half, 0.0], [b, side * half, 0.0], 0))
+            segs.append(([a, side * (half - SKIRT_IN), SKIRT_UP], [b, side * (half - SKIRT_IN), SKIRT_UP], 0))
+            segs.append(([a, side * half, 1.0], [b, side * half, 1.0], 0))                 # dado rail
     if end_wall and end_junction:
         segs.append(([END, -half, 0.0], [END, half + W, 0.0], 1))                          # end wall junction
     if end_wall:
         segs.append(([END - SKIRT_IN, -half, SKIRT_UP], [END - SKIRT_IN, half + W, SKIRT_UP], 1))
         segs.append(([OPEN, half, 0.0], [OPEN, half + W, 0.0], 1))                         # side corridor's wall
+    if marking:
+        segs += [([-5.0, y, 0.0], [END, y, 0.0], 0) for y in (half - 0.36, half - 0.3)]
     for y in (-0.6, 0.0, 0.6):                                                             # floor tiles: 0.5 m pieces
         segs += [([x, y, 0.0], [x + 0.45, y, 0.0], 0) for x in np.arange(20.0, END, 0.5)]
     for x in np.arange(20.0, END, 0.5):
-        segs += [([x, y, 0.0], [x, y + 0.45, 0.0], 1) for y in (-1.1, -0.5, 0.1, 0.6)]
+        inside = half - (CABINET if cabinet is not None and cabinet[0] <= x <= cabinet[1] else 0.0)
+        segs += [([x, y, 0.0], [x, min(y + 0.45, inside - 0.02), 0.0], 1) for y in np.arange(-half + 0.02, inside, 0.5)]
     if furniture:                                                                          # a bench's long floor edge
         segs.append(([30.0, half - 0.35, 0.0], [36.0, half - 0.35, 0.0], 0))
     return segs
@@ -87,10 +98,10 @@ def fly(xs, y=0.2, z=1.5, **kw) -> list:
 
 
 def test_offset_height_end_distance_and_opening() -> None:
-    poses = fly([34.0, 34.8, 35.6])
-    first, _ = poses[0]
-    assert first.lateral_source == "none" and first.lateral_var == UNSEEN  # not yet confirmed by a second frame
-    for pose, cam in poses[1:]:
+    poses = fly([33.2, 34.0, 34.8, 35.6])
+    for first, _ in poses[:2]:  # the lines not yet confirmed by a second frame, then the offset by a second one
+        assert first.lateral_source == "none" and first.lateral_var == UNSEEN
+    for pose, cam in poses[2:]:
         assert pose.lateral_source == "floor_pair"
         assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
         assert pose.height_m == pytest.approx(cam[2], abs=0.03)
@@ -108,35 +119,35 @@ def test_an_unresolved_end_junction_is_taken_at_the_corner_not_at_the_skirting()
 
 
 def test_furniture_lines_are_not_taken_for_junctions() -> None:
-    """A long bench edge on the floor near the left wall, in one frame only: the tracker does not
-    confirm it, the offset comes from the right junction and the tracked width."""
+    """A long bench edge on the floor near the left wall, in one frame only (floor texture beyond
+    it: dropped as a marking; else unconfirmed by the tracker): the offset stays right."""
     tracker = CorridorTracker(PARAMS)
     for k, x in enumerate([33.0, 33.8, 34.6]):
         lines, cam, R_odom_cam = frame([x, -0.1, 1.4], seed=k, furniture=k == 2)
         pose = corridor_pose(lines, cam, R_odom_cam, 1e-4, tracker)
-    assert pose.lateral_source == "floor_right"
+    assert pose.lateral_source in ("floor_pair", "floor_right")
     assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
     assert pose.end_m == pytest.approx(END - cam[0], rel=0.05)
 
 
 def test_missing_wall_lines_fall_back_as_documented() -> None:
     tracker = CorridorTracker(PARAMS)
-    steps = [dict(), dict(), dict(left_wall=False), dict(left_wall=False, right_wall=False)]
+    steps = [dict(), dict(), dict(), dict(left_wall=False), dict(left_wall=False, right_wall=False)]
     sources = []
     for k, walls in enumerate(steps):
         lines, cam, R_odom_cam = frame([30.0 + 0.8 * k, 0.3, 1.6], seed=k, **walls)
         pose = corridor_pose(lines, cam, R_odom_cam, 1e-4, tracker)
         sources.append(pose.lateral_source)
-        if k == 2:
+        if k == 3:
             assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
-    assert sources == ["none", "floor_pair", "floor_right", "none"]
+    assert sources == ["none", "none", "floor_pair", "floor_right", "none"]
     assert math.isnan(pose.lateral_m) and pose.lateral_var == UNSEEN
     assert pose.width_m == pytest.approx(W, abs=0.03)  # the width stays tracked
 
 
 def test_unseen_end_wall_and_opening_are_flagged() -> None:
     """No end wall in view (too far, or hidden): end and opening unseen, the offset still measured."""
-    pose, cam = fly([30.0, 30.8], end_wall=False)[-1]
+    pose, cam = fly([29.2, 30.0, 30.8], end_wall=False)[-1]
     assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
     assert math.isnan(pose.end_m) and pose.end_var == UNSEEN
     assert math.isnan(pose.opening_m) and pose.opening_var == UNSEEN and pose.opening_side == 0
@@ -149,3 +160,26 @@ def test_corridor_frame_follows_the_axis_faced(yaw: float, axis: int, sign: floa
     assert (got_axis, got_sign) == (axis, sign)
     forward_C = R_C_cam @ R_BASE_CAM.T[:, 0]
     assert forward_C[0] == pytest.approx(math.cos(yaw - math.atan2(*(np.eye(3)[axis][[1, 0]] * sign))), abs=1e-9)
+
+
+def test_a_marking_parallel_to_the_wall_is_not_its_junction() -> None:
+    """A painted stripe inside the left wall, floor tiles on both sides of it: the innermost line
+    is dropped as a marking, and the offset and width come from the walls."""
+    poses = fly(np.arange(24.0, 35.0, 0.8), y=0.15, marking=True)
+    for pose, cam in poses[2:]:
+        assert pose.lateral_source == "floor_pair"
+        assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
+        assert pose.width_m == pytest.approx(W, abs=0.05)
+
+
+def test_a_cabinet_hiding_the_junction_for_10_m_leaves_the_offset_right() -> None:
+    """A cabinet 0.45 m deep along the left wall from x = 26 to 36: its foot is a floor line with
+    floor inside only, like a junction; the tracked width and the right wall place the centre line."""
+    poses = fly(np.arange(21.0, 37.0, 0.8), y=-0.1, cabinet=(26.0, 36.0))
+    hidden = [(pose, cam) for pose, cam in poses if 26.0 + PARAMS.near_m < cam[0] < 36.0 - PARAMS.near_m]
+    assert len(hidden) >= 4
+    for pose, cam in poses[2:]:
+        assert pose.lateral_source != "none"
+        assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
+    assert {pose.lateral_source for pose, _ in hidden} == {"floor_right"}
+    assert poses[-1][0].width_m == pytest.approx(W, abs=0.05)

@@ -137,12 +137,15 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
 def _lateral(seen: dict, solid: bool, h: float, h_var: float, tracker: CorridorTracker,
              ceiling: list[Candidate]) -> tuple[float, float, str]:
     """Offset from the centre line (+ left) and its variance (see `_offset`); unseen if it
-    would put the camera outside the corridor."""
+    would put the camera outside the corridor, and in a corridor's first frames until it has
+    been consistent over SETTLE_FRAMES of them (after the turn, the carried estimate holds)."""
     offset = _offset(seen, solid, h, h_var, tracker, ceiling)
     if tracker.width is not None and abs(offset[0]) > 0.5 * tracker.width:
         return math.nan, UNSEEN, "none"
     if math.isfinite(offset[0]):
         tracker.place_walls(offset[0])
+        if not tracker.settled(offset[0]):
+            return math.nan, UNSEEN, "none"
     return offset
 
 

@@ -64,6 +64,7 @@ class CorridorTracker:
     last_position: np.ndarray | None = None
     skirtings: list = field(default_factory=list)
     wider: list = field(default_factory=list)
+    settle_count: int = 0
 
     @property
     def skirting_m(self) -> float:
@@ -85,7 +86,7 @@ class CorridorTracker:
         axis (the turn) starts new tracks: the end wall and the side lines are new lines."""
         p = np.asarray(p_odom_cam, float)
         if key != self.key:
-            self.tracks, self.key = {}, key
+            self.tracks, self.key, self.settle_count = {}, key, 0
         elif self.last_position is not None:
             delta = R_C_odom @ (p - self.last_position)
             for t in self.tracks.values():
@@ -116,6 +117,16 @@ class CorridorTracker:
             self.wider.append(width)
         return len(self.wider)
 
+    def settled(self, lateral: float) -> bool:
+        """Whether this corridor's lateral offsets have agreed (carried by the odometry, within the
+        side gate) over SETTLE_FRAMES consecutive frames, this one included; once settled, it stays."""
+        centre = self.tracks.setdefault("centre", LineTrack(1))
+        if self.settle_count < SETTLE_FRAMES:
+            agrees = centre.value is not None and abs(-lateral - centre.value) <= self.params.side_gate_m
+            self.settle_count = self.settle_count + 1 if agrees or centre.value is None else 1
+        centre.value = -lateral
+        return self.settle_count >= SETTLE_FRAMES
+
     def reset_width(self) -> None:
         """Forget the tracked width: the walls seen so far were furniture's feet."""
         self.width, self.width_var, self.wider = None, UNSEEN, []
@@ -130,6 +141,9 @@ class CorridorTracker:
         self.width += w * (width - self.width)
         self.width_var = max(self.width_var * var / (self.width_var + var), w * w * var)
 
+
+SETTLE_FRAMES = 2
+"""Consecutive consistent lateral offsets before a corridor's offset is believed."""
 
 SKIRTING_M = 0.1
 """A skirting's height before any was measured, metres (a common board)."""

@@ -155,34 +155,35 @@ class SidePick:
 
 def side_junction(cands: list[Candidate], side: float, p: CorridorParams, texture: np.ndarray, min_texture: int,
                   skirting: tuple[float, float, float, bool]) -> SidePick:
-    """The side's floor junction. A wall is told by its skirting first, once the skirting's height
-    is measured: of the long lines coming near the camera, the innermost with the skirting's top
-    edge beside it (`skirting`: its height s, whether measured, the camera's height h and the
-    pixel's angle); else by the floor texture (and the skirting is measured on such a pick):
-    markings dropped, the innermost with floor inside it only (a dado's top edge lies outside it
-    once assumed on the floor); else the innermost the texture says nothing of (a floor without
-    visible joints). Where the skirting spans fewer than RESOLVED_PX pixels its foot and top merge
+    """The side's floor junction. Of the long lines coming near the camera, markings dropped (floor
+    texture beyond them), a wall is told by its skirting first, once the skirting's height is
+    measured: the innermost line with the skirting's top edge beside it (`skirting`: its height s,
+    whether measured, the camera's height h and the pixel's angle); else the innermost with floor
+    inside it and none beyond (a dado's top edge lies outside it once assumed on the floor), on
+    which the skirting is measured; else the innermost the texture says nothing of (a floor
+    without visible joints). Where the skirting spans fewer than RESOLVED_PX pixels its foot and top merge
     into the top edge, which is placed back at its foot."""
     own = physical_lines([c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m
                           and c.hi >= -p.near_m], 0.5 * p.side_gate_m)
     s, h, pixel, measured = skirting
-    window = h / (h - s) * (1.0 - SKIRTING_TOLERANCE), h / (h - s) * (1.0 + SKIRTING_TOLERANCE)
-    for c in own if measured else ():
-        top = next((t for t in own if window[0] < t.position / c.position < window[1]), None)
-        if top is not None:
-            return SidePick(c, True, 0, h * (1.0 - c.position / top.position))
     kinds = [verdict(c.position, texture, min_texture).kind for c in own]
     kept = [(c, k) for c, k in zip(own, kinds) if k != "marking"]
+    markings = len(own) - len(kept)
+    window = h / (h - s) * (1.0 - SKIRTING_TOLERANCE), h / (h - s) * (1.0 + SKIRTING_TOLERANCE)
+    for c, _ in kept if measured else ():
+        top = next((t for t in own if window[0] < t.position / c.position < window[1]), None)
+        if top is not None:
+            return SidePick(c, True, markings, h * (1.0 - c.position / top.position))
     solid = [c for c, k in kept if k == "junction"]
     if not kept:
-        return SidePick(None, False, len(own), None)
+        return SidePick(None, False, markings, None)
     line = (solid or [kept[0][0]])[0]
     top = next((t for t, _ in kept if solid and is_skirting_of(t.position, line.position)), None)
     if top is not None:
-        return SidePick(line, True, len(own) - len(kept), h * (1.0 - line.position / top.position))
+        return SidePick(line, True, markings, h * (1.0 - line.position / top.position))
     if _skirting_px(s, h, line.position, pixel) < RESOLVED_PX:
         line = Candidate(line.position * (h - s) / h, line.variance, line.lo, line.hi, line.support)
-    return SidePick(line, bool(solid), len(own) - len(kept), None)
+    return SidePick(line, bool(solid), markings, None)
 
 
 def _skirting_px(s: float, h: float, distance: float, pixel: float) -> float:
