@@ -18,6 +18,7 @@ import hashlib
 import json
 import math
 import os
+import time
 from pathlib import Path
 
 import cv2
@@ -115,13 +116,15 @@ def run_scene(scene: Scene, poses: list, images: list, model, vp: VpParams, cp: 
         predictor.update(result.as_prior(), odom, vp.reinit_after_rejections)
         cam = p_world_cam(R_wb, p_wb)
         lat_t, end_t, h_t = truth(scene, i, cam)
-        row = dict(k=k, corridor=i, accepted=result.accepted, vision_ms=result.ms, lateral_true=lat_t,
-                   end_true=end_t, lateral=np.nan, end=np.nan, width=np.nan, source=result.reason)
+        row = dict(k=k, corridor=i, accepted=result.accepted, vision_ms=result.ms, corridor_ms=np.nan,
+                   lateral_true=lat_t, end_true=end_t, lateral=np.nan, end=np.nan, width=np.nan, source=result.reason)
         if result.accepted:
             lines = FrameLines(result.plane_normals, result.plane_labels, model.lift(result.edge_pixels),
                                result.edge_plane, result.R_cam_world, math.radians(result.pixel_deg))
             p_odom = cam + drift
+            t0 = time.perf_counter()
             pose = corridor_pose(lines, p_odom, R_cw.T, 1e-4, tracker)
+            row["corridor_ms"] = 1e3 * (time.perf_counter() - t0)
             axis_ok = np.allclose(np.eye(2)[pose.along_axis] * pose.along_sign, scene.corridors[i].direction)
             if axis_ok:
                 row |= dict(lateral=pose.lateral_m, end=pose.end_m, width=pose.width_m, source=pose.lateral_source)
@@ -152,6 +155,7 @@ def summarise(name: str, rows: list[dict], width: float) -> dict:
         lat_max=float(np.max(np.abs(lat))) if len(lat) else np.nan,
         width_err=float(np.median(widths) - width) if len(widths) else np.nan,
         vision_ms=float(np.median([r["vision_ms"] for r in rows])),
+        corridor_ms=float(np.nanmedian([r["corridor_ms"] for r in rows])),
         end_bins=bins,
     )
 
@@ -198,10 +202,11 @@ def main() -> None:
                       f"w {r['width']:.2f}")
         summaries.append(summarise(scene.name, rows, scene.width))
     print(f"{'scene':28s} {'frames':>6s} {'acc':>4s} {'lat':>4s} {'med':>6s} {'p95':>6s} {'max':>6s} "
-          f"{'w_err':>6s} {'ms':>5s}  end-wall |err| % median/max (seen/frames) per range m")
+          f"{'w_err':>6s} {'ms':>5s} {'c_ms':>5s}  end-wall |err| % median/max (seen/frames) per range m")
     for s in summaries:
         print(f"{s['scene']:28s} {s['frames']:6d} {s['accepted']:4d} {s['lateral_seen']:4d} {s['lat_med']:6.3f} "
-              f"{s['lat_p95']:6.3f} {s['lat_max']:6.3f} {s['width_err']:+6.3f} {s['vision_ms']:5.1f}  "
+              f"{s['lat_p95']:6.3f} {s['lat_max']:6.3f} {s['width_err']:+6.3f} {s['vision_ms']:5.1f} "
+              f"{s['corridor_ms']:5.1f}  "
               + "  ".join(f"{k}: {v}" for k, v in s["end_bins"].items()))
     all_lat = np.array([r["lateral"] - r["lateral_true"] for rows in records.values() for r in rows
                         if np.isfinite(r["lateral"])])
