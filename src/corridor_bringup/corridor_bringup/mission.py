@@ -4,9 +4,10 @@ run's summary.
 
 Exit codes (README, "The main job"): 0 mission complete or duration reached, 1 crash,
 2 usage error (nothing started), 3 a process died, 4 the vision chain failed (no
-accepted frame, or lockstep timeouts on more than ``MAX_TIMEOUT_SHARE`` of the vision
-instants), 128 + N interrupted by signal N (130 SIGINT, 143 SIGTERM; the summary is
-written all the same).
+accepted frame, lockstep timeouts on more than ``MAX_TIMEOUT_SHARE`` of the vision
+instants, or the planner's vision-loss failsafe landing), 128 + N interrupted by signal N
+(130 SIGINT, 143 SIGTERM; the summary is written all the same). A landing stops the
+simulator, which ends the run there.
 
 The first SIGINT or SIGTERM ends the run the normal way; a later one only hurries the
 shutdown (the nodes but the recorder get ``HURRY_S`` to stop instead of ``STOP_TIMEOUT_S``),
@@ -98,7 +99,8 @@ def exit_code(summary: dict, dead: list[Child], vision_period_s: float) -> int:
     frames = summary.get("vision_frames") or 0
     accepted = frames - (summary.get("vision_rejected") or 0)
     instants = int(summary.get("sim_time_s", 0.0) / vision_period_s) + 1
-    if accepted <= 0 or (summary.get("lockstep_timeouts") or 0) > MAX_TIMEOUT_SHARE * instants:
+    failsafe = summary.get("failsafe_landing_s") is not None
+    if failsafe or accepted <= 0 or (summary.get("lockstep_timeouts") or 0) > MAX_TIMEOUT_SHARE * instants:
         return EXIT_VISION
     return EXIT_OK
 
@@ -181,7 +183,8 @@ def finish(opts: RunOptions, bag: Path, work: Path, progress: Progress, died: li
     if code == EXIT_VISION and not extra["interrupted"]:
         print(f"[sim] the vision chain failed: {summary.get('vision_frames', 0)} frames, "
               f"{summary.get('vision_rejected', 0)} rejected, {summary.get('lockstep_timeouts', 0)} lockstep "
-              f"timeouts, {summary.get('render_failures', 0)} render failures", file=sys.stderr)
+              f"timeouts, {summary.get('render_failures', 0)} render failures; failsafe landing at "
+              f"{summary.get('failsafe_landing_s')} s, landed at {summary.get('landed_at_s')} s", file=sys.stderr)
     return code
 
 

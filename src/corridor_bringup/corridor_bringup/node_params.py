@@ -101,10 +101,13 @@ def _vp_attitude(values: dict[str, object], vision_period_s: float) -> None:
 
 def _planner(values: dict[str, object], vision_period_s: float) -> None:
     from setpoint_planner.node import SOURCES  # the planner's enumerations live in its node module
+    from setpoint_planner.safety import SafetyParams
 
     for name, allowed in SOURCES.items():
         if values[name] not in allowed:
             raise ValueError(f"{name} must be one of {', '.join(allowed)}, not {values[name]!r}")
+    SafetyParams(values["wall_margin_m"], values["vision_timeout_s"], values["landing_rate_mps"],
+                 values["max_fallbacks"])
 
 
 def _render(values: dict[str, object], vision_period_s: float) -> None:

@@ -59,7 +59,7 @@ def run_parameters(opts: RunOptions, bag: Path) -> dict[str, dict]:
     values = {
         "recorder_node": {**sim, "bag_path": bag, "scene": scene},
         "foxglove_node": {**sim, "scene": scene},
-        "planner_node": {**sim, "scene": scene},
+        "planner_node": {**sim, "scene": scene, "vision_period_s": period},
         "vp_attitude_node": {**sim},
         "render_node": {**sim, "scene": scene, "vision_period_s": period, "width": opts.width, "height": opts.height,
                         "lens": opts.lens, "sensor": opts.sensor, "sensor_seed": opts.seed},

@@ -53,6 +53,18 @@ def _stat(values: np.ndarray, q: float | None = None) -> float | None:
     return float(np.median(values) if q is None else np.percentile(values, q))
 
 
+def _seconds(values: dict[str, str], key: str) -> float | None:
+    """A status value in seconds; None where it is absent or empty."""
+    return float(values[key]) if values.get(key) else None
+
+
+def safety_summary(run: RunData) -> dict:
+    """The planner's safety counters and the failsafe landing (its start, the touchdown)."""
+    counts = {k: int(run.planner.get(k, 0)) for k in ("setpoints_clamped", "holds_end_wall", "holds_rejected")}
+    return {**counts, "failsafe_landing_s": _seconds(run.planner, "failsafe_landing_s"),
+            "landed_at_s": _seconds(run.simulator, "landed_at_s")}
+
+
 def summarize(run: RunData, scene: Scene, crashed: bool = False, **extra) -> dict:
     """The summary.json fields (README, "The main job"), plus what the caller adds (wall time,
     seed, ...); ``crashed``: a crash seen outside the bag (the simulator's log or exit)."""
@@ -79,6 +91,7 @@ def summarize(run: RunData, scene: Scene, crashed: bool = False, **extra) -> dic
         "odom_position_error_final_m": float(pos_err[-1]) if len(pos_err) else None,
         "noise_profile": run.simulator.get("noise_profile"),
         "heading_source": run.planner.get("heading_source"),
+        **safety_summary(run),
         "scene": scene.name,
         "recorded_counts": run.counts,
     }

@@ -10,6 +10,8 @@ dynamics_node:
     noise_profile: mems            # what the vehicle knows of its state (quadrotor.yaml noise_profiles): ideal (white noise, the seed's), mems, degraded
     collision_radius_m: 0.48       # vehicle radius for wall contact: arm d + rotor r, m
     floor_contact_height_m: 0.1    # centre-of-mass height at which the vehicle touches the floor, m
+    touchdown_max_speed_mps: 0.5   # a floor contact while descending no faster than this (speed, m/s), level within touchdown_max_tilt_deg, with the setpoint on the floor (z <= floor_contact_height_m): a landing (rotors stopped, stepping stopped), not a crash
+    touchdown_max_tilt_deg: 10.0   # the tilt a landing allows, deg
     ceiling_contact_margin_m: 0.1  # ceiling contact when z > scene height - this, m
     range_min_m: 0.05              # /range/front min_range, m
     range_max_m: 50.0              # /range/front max_range (beyond: +inf, REP-117), m

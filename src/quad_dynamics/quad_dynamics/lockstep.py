@@ -8,7 +8,7 @@ then the flight to t_{k+1}), pure and with an injected wall clock, so it is test
   ``timeout_s`` (counted; the simulator goes on with the last setpoint).
 - Free running (``lockstep`` false): sim time paced at ``real_time_factor`` x the wall clock.
 - A defined end: after the planner's "mission complete" stamped t_k, step on to t_{k+1} and stop
-  there for good; ``max_sim_ns`` > 0 also stops.
+  there for good; ``max_sim_ns`` > 0 also stops, and so do a crash and a landing.
 """
 from __future__ import annotations
 
@@ -19,6 +19,7 @@ from dataclasses import dataclass
 STOP_MAX_SIM_TIME = "max_sim_time_s reached"
 STOP_MISSION_COMPLETE = "mission complete"
 STOP_CRASH = "crash"
+STOP_LANDED = "landed"
 
 
 class Phase(enum.Enum):
@@ -136,6 +137,9 @@ class Lockstep:
 
     def crashed(self, t_ns: int) -> None:
         self._stop(t_ns, STOP_CRASH)
+
+    def landed(self, t_ns: int) -> None:
+        self._stop(t_ns, STOP_LANDED)
 
     def _release(self) -> None:
         self.phase, self.hold_ns = Phase.STEPPING, None

@@ -30,11 +30,11 @@ from fisheye_camera import contract
 from fisheye_camera.messages import set_stamp, stamp_ns
 from fisheye_camera.mount import BASE_FRAME, WORLD_FRAME
 from fisheye_camera.ros import QOS, declare_from_yaml
-from quad_dynamics.lockstep import STOP_MAX_SIM_TIME, Event, Lockstep, Phase, Schedule
+from quad_dynamics.lockstep import STOP_LANDED, STOP_MAX_SIM_TIME, Event, Lockstep, Phase, Schedule
 from quad_dynamics.model import body_velocity, quaternion
 from quad_dynamics.params import load_filter, load_gains, load_profile, load_vehicle
 from quad_dynamics.setpoints import setpoint_problem, yaw_of
-from quad_dynamics.sim import Crash, QuadrotorSim
+from quad_dynamics.sim import Crash, QuadrotorSim, describe_state
 from quad_dynamics.state import EULER, HORIZONTAL, POSITION, POSITION_YAW, RATES, YAW
 
 ACK_TIMEOUT_S = 2.0
@@ -89,8 +89,8 @@ class DynamicsNode(Node):
 
     @property
     def done(self) -> bool:
-        """The executable may exit: a crash, or max_sim_time_s (a stop after mission complete waits
-        for the supervisor's signal)."""
+        """The executable may exit: a crash, or max_sim_time_s (a stop after mission complete or a
+        landing waits for the supervisor's signal)."""
         return self.crashed or self.lockstep.stop_reason == STOP_MAX_SIM_TIME
 
     @property
@@ -138,7 +138,7 @@ class DynamicsNode(Node):
         """Step one odometry period (or none, at t_0), publish the state, act on the schedule."""
         self.sim.step(steps)
         self.publish_state()
-        if self.check_crash():
+        if self.check_landing() or self.check_crash():
             return
         event = self.lockstep.reached(self.sim.t_ns)
         if event is Event.STOP:
@@ -166,6 +166,18 @@ class DynamicsNode(Node):
         self.hold_timer.cancel()
         self.get_logger().info(f"stopped at {self.lockstep.stopped_at_ns * 1e-9:.3f} s: {self.lockstep.stop_reason}")
         self.publish_diagnostics()
+
+    def check_landing(self) -> bool:
+        """A landing (sim.touchdown) stops the rotors and the stepping; the process waits for its signal."""
+        sim, p = self.sim, self.p
+        if not sim.touchdown(p["floor_contact_height_m"], p["touchdown_max_speed_mps"],
+                             math.radians(p["touchdown_max_tilt_deg"])):
+            return False
+        self.get_logger().info(f"LANDED at {describe_state(sim.t_ns, sim.state)}; rotors stopped")
+        sim.stop_rotors()
+        self.lockstep.landed(sim.t_ns)
+        self.stopped()
+        return True
 
     def check_crash(self) -> bool:
         sim = self.sim
@@ -251,6 +263,8 @@ class DynamicsNode(Node):
                   "peak_rotor_speed": f"{self.sim.peak_omega:.1f}"}
         if ls.stopped_at_ns is not None:
             values["stopped_at_s"] = f"{ls.stopped_at_ns * 1e-9:.3f}"
+        if ls.stop_reason == STOP_LANDED:
+            values["landed_at_s"] = f"{ls.stopped_at_ns * 1e-9:.3f}"
         st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
         msg = DiagnosticArray(status=[st])
         set_stamp(msg.header.stamp, self.sim.t_ns)

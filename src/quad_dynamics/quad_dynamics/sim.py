@@ -17,7 +17,7 @@ from .imu import Sensors
 from .model import ROTOR_SIGNS, Quadrotor
 from .navigation import InertialNavigation, WhiteNoiseNavigation, settled_at_rest
 from .params import FilterGains, GainSet, InertialSensors, VehicleParams, WhiteNoise
-from .state import N_STATE, PITCH, ROLL, Z
+from .state import N_STATE, PITCH, ROLL, VX, VY, VZ, Z
 
 EXACT = WhiteNoise(0.0, 0.0, 0.0, 0.0)
 """The controller sees the true state (the seed's §5.1 step responses)."""
@@ -32,12 +32,17 @@ class Crash:
     state: tuple[float, ...]
 
     def describe(self) -> str:
-        x, y, z, yaw, pitch, roll, vx, vy, vz = self.state[:9]
-        return (
-            f"{self.reason} at t={self.t_ns * 1e-9:.3f} s: position ({x:.3f}, {y:.3f}, {z:.3f}) m, "
-            f"yaw/pitch/roll ({yaw:.3f}, {pitch:.3f}, {roll:.3f}) rad, "
-            f"velocity ({vx:.3f}, {vy:.3f}, {vz:.3f}) m/s"
-        )
+        return f"{self.reason} at {describe_state(self.t_ns, self.state)}"
+
+
+def describe_state(t_ns: int, state) -> str:
+    """Sim time, position, attitude and velocity of a state, for a log line."""
+    x, y, z, yaw, pitch, roll, vx, vy, vz = state[:9]
+    return (
+        f"t={t_ns * 1e-9:.3f} s: position ({x:.3f}, {y:.3f}, {z:.3f}) m, "
+        f"yaw/pitch/roll ({yaw:.3f}, {pitch:.3f}, {roll:.3f}) rad, "
+        f"velocity ({vx:.3f}, {vy:.3f}, {vz:.3f}) m/s"
+    )
 
 
 class QuadrotorSim:
@@ -123,4 +128,17 @@ class QuadrotorSim:
 
     def crash(self, reason: str) -> Crash:
         return Crash(reason, self.t_ns, tuple(self.state))
+
+    def touchdown(self, floor_height: float, max_speed: float, max_tilt: float) -> bool:
+        """A landing, on the true state: at the floor, descending at no more than ``max_speed`` (m/s,
+        the whole velocity), tilted at most ``max_tilt`` (rad), with the setpoint on the floor."""
+        s = self.state
+        speed = math.sqrt(s[VX] ** 2 + s[VY] ** 2 + s[VZ] ** 2)
+        tilt = math.acos(max(-1.0, min(1.0, math.cos(s[PITCH]) * math.cos(s[ROLL]))))
+        return (s[Z] <= floor_height and self.setpoint[Z] <= floor_height and s[VZ] < 0.0
+                and speed <= max_speed and tilt <= max_tilt)
+
+    def stop_rotors(self) -> None:
+        """Rotors off (after a landing: the simulation steps no more)."""
+        self.omega = (0.0, 0.0, 0.0, 0.0)
 

@@ -23,7 +23,7 @@ from fisheye_camera import contract
 from fisheye_camera.messages import stamp_ns
 from fisheye_camera.ros import QOS
 from quad_dynamics.node import DynamicsNode
-from quad_dynamics.state import POSITION, YAW, Z
+from quad_dynamics.state import POSITION, VZ, YAW, Z
 
 VISION_NS = 200_000_000  # 0.2 s vision period in these tests
 SUB_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
@@ -220,7 +220,8 @@ def test_bad_setpoints_are_rejected_and_the_last_good_kept(ros):
 def test_crash_on_floor_contact_is_reported(ros):
     ctx, ex, add = ros
     planner = add(FakePlanner(ctx, target=(1.0, 0.0, 0.0, 0.0)))  # descend onto the floor
-    node = add(dynamics(ctx, start_pose=[1.0, 0.0, 0.5, 0.0]))
+    # it touches at 0.16 m/s: faster than this touchdown allows, so a crash
+    node = add(dynamics(ctx, start_pose=[1.0, 0.0, 0.5, 0.0], touchdown_max_speed_mps=0.05))
     assert spin_until(ex, lambda: node.crashed, timeout=30.0)
     assert node.crash.reason == "floor contact"
     assert node.sim.state[Z] <= 0.1
@@ -230,6 +231,25 @@ def test_crash_on_floor_contact_is_reported(ros):
     for _ in range(50):
         ex.spin_once(timeout_sec=0.01)
     assert node.sim.t_ns == t  # stopped stepping
+
+
+def test_a_gentle_descent_onto_the_floor_is_a_landing_not_a_crash(ros):
+    """The setpoint on the floor, the touchdown at 0.16 m/s and level: landed, the rotors stopped, the
+    stepping stopped (stopped_at_s, landed_at_s), the process left to the supervisor's signal."""
+    ctx, ex, add = ros
+    planner = add(FakePlanner(ctx, target=(1.0, 0.0, 0.0, 0.0)))
+    node = add(dynamics(ctx, start_pose=[1.0, 0.0, 0.5, 0.0]))
+    assert spin_until(ex, lambda: "landed_at_s" in planner.last_values(), timeout=30.0)
+    values = planner.last_values()
+    assert not node.crashed and not node.done and values["crashed"] == "false"
+    assert node.lockstep.stop_reason == "landed" and values["stopped_at_s"] == values["landed_at_s"]
+    assert 1.0 < float(values["landed_at_s"]) < 2.5  # 0.4 m down, the last 0.1 m slowly
+    assert node.sim.omega == (0.0, 0.0, 0.0, 0.0) and node.sim.state[Z] <= 0.1
+    assert -0.5 <= node.sim.state[VZ] < 0.0
+    t = node.sim.t_ns
+    for _ in range(50):
+        ex.spin_once(timeout_sec=0.01)
+    assert node.sim.t_ns == t
 
 
 def test_crash_on_wall_contact(ros):

@@ -2,7 +2,15 @@
 the timeout, free running, and the stop after mission complete, on a fake wall clock."""
 import pytest
 
-from quad_dynamics.lockstep import STOP_MAX_SIM_TIME, STOP_MISSION_COMPLETE, Event, Lockstep, Phase, Schedule
+from quad_dynamics.lockstep import (
+    STOP_LANDED,
+    STOP_MAX_SIM_TIME,
+    STOP_MISSION_COMPLETE,
+    Event,
+    Lockstep,
+    Phase,
+    Schedule,
+)
 
 V = 1_000_000_000  # vision period, ns
 ODOM = 10_000_000
@@ -120,3 +128,13 @@ def test_max_sim_time_stops():
     clock.t += 10.0
     assert fly_to(ls, 0, 50_000_000)[-1] is Event.STOP
     assert ls.stop_reason == STOP_MAX_SIM_TIME and ls.stopped_at_ns == 50_000_000
+
+
+def test_a_landing_stops_for_good():
+    ls, clock = started()
+    ls.reached(0)
+    assert ls.on_setpoint(0, True)
+    fly_to(ls, 0, 50 * ODOM)
+    ls.landed(50 * ODOM)
+    assert ls.phase is Phase.STOPPED and ls.stop_reason == STOP_LANDED and ls.stopped_at_ns == 50 * ODOM
+    assert not ls.may_step(50 * ODOM) and not ls.on_setpoint(V, True)

@@ -9,7 +9,7 @@ import pytest
 from quad_dynamics.model import ROTOR_SIGNS
 from quad_dynamics.params import load_gains, load_profile, load_vehicle
 from quad_dynamics.sim import QuadrotorSim
-from quad_dynamics.state import PITCH, POSITION, ROLL, YAW, X, Z
+from quad_dynamics.state import PITCH, POSITION, ROLL, VZ, YAW, X, Z
 from quad_dynamics.step_response import SEED_TABLE, main, simulate_step, step_metrics
 
 V = load_vehicle()
@@ -110,6 +110,38 @@ def test_crash_on_floor_contact():
     assert reason == "floor contact"
     assert sim.state[Z] <= 0.1
     assert "floor contact at t=" in sim.crash(reason).describe()
+
+
+def test_a_slow_commanded_descent_touches_down_gently():
+    """The planner's failsafe landing: the setpoint lowered 0.3 m per vision second to the floor. The
+    vehicle reaches the floor contact height (0.1 m) at 0.16 m/s, level: a touchdown (the node checks it
+    before the crash rules, for which the same state is a floor contact)."""
+    sim = make(profile=IDEAL)
+    touched = False
+    for k in range(20):
+        sim.set_setpoint(1.0, 0.0, max(0.0, 1.5 - 0.3 * k), 0.0)
+        for _ in range(100):
+            sim.step(10)
+            if sim.state[Z] <= 0.1:
+                touched = True
+                break
+        if touched:
+            break
+    assert touched and 6.0 < sim.t_ns * 1e-9 < 7.0
+    assert -0.25 < sim.state[VZ] < -0.1
+    assert sim.touchdown(0.1, max_speed=0.5, max_tilt=math.radians(10.0))
+    assert not sim.touchdown(0.1, max_speed=0.1, max_tilt=math.radians(10.0))  # too fast for that limit
+    assert sim.crash_reason(0.1) == "floor contact"
+    sim.set_setpoint(1.0, 0.0, 1.5, 0.0)
+    assert not sim.touchdown(0.1, max_speed=0.5, max_tilt=math.radians(10.0))  # not commanded: a crash
+    sim.stop_rotors()
+    assert sim.omega == (0.0, 0.0, 0.0, 0.0)
+
+
+def test_resting_on_the_floor_at_the_start_is_no_touchdown():
+    sim = make(start=(1.0, 0.0, 0.05, 0.0))  # its setpoint is the start pose: on the floor, but no descent
+    assert not sim.touchdown(0.1, max_speed=0.5, max_tilt=math.radians(10.0))
+    assert sim.crash_reason(0.1) == "floor contact"
 
 
 def test_crash_on_tilt_and_nan():

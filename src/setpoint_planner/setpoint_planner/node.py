@@ -19,6 +19,7 @@ from fisheye_camera.messages import stamp_ns
 from fisheye_camera.mount import R_BASE_CAM, WORLD_FRAME, p_world_cam
 from fisheye_camera.ros import QOS, declare_from_yaml, spin
 from setpoint_planner.planner import CorridorFix, CorridorPlanner, Phase, PlannerParams
+from setpoint_planner.safety import SafePlanner, SafetyParams
 
 SOURCES = {"heading_source": ("vision", "odometry"), "lateral_source": ("vision", "odometry"),
            "turn_trigger": ("vision", "range")}
@@ -41,9 +42,9 @@ def corridor_fix(msg: PoseWithCovarianceStamped, camera_offset: np.ndarray) -> C
     def seen(index: int, value: float) -> float | None:
         return float(value) if cov[index] >= 0.0 and math.isfinite(value) else None
 
-    position = msg.pose.pose.position
+    position, packed = msg.pose.pose.position, msg.pose.pose.orientation
     return CorridorFix(along, seen(contract.CORRIDOR_LATERAL, position.y), seen(contract.CORRIDOR_END, position.x),
-                       camera_offset)
+                       camera_offset, seen(contract.CORRIDOR_WIDTH, packed.z))
 
 
 class PlannerNode(Node):
@@ -51,7 +52,7 @@ class PlannerNode(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__("planner_node", **kwargs)
-        p = declare_from_yaml(self, "setpoint_planner", run=("scene",))
+        p = declare_from_yaml(self, "setpoint_planner", run=("scene", "vision_period_s"))
         for name, allowed in SOURCES.items():
             if p[name] not in allowed:
                 raise ValueError(f"{name} must be one of {allowed}, not {p[name]!r}")
@@ -62,6 +63,11 @@ class PlannerNode(Node):
             align_deg=p["align_deg"], heading_source=p["heading_source"], lateral_source=p["lateral_source"],
             turn_trigger=p["turn_trigger"], centre_jump_m=p["centre_jump_m"],
             drift_lead=p["drift_lead"], end_wall_range_m=p["end_wall_range_m"]))
+        self.safety = SafePlanner(self.planner, SafetyParams(
+            wall_margin_m=p["wall_margin_m"], vision_timeout_s=p["vision_timeout_s"],
+            landing_rate_mps=p["landing_rate_mps"], max_fallbacks=p["max_fallbacks"]))
+        self.vision_ns = contract.period_ns(p["vision_period_s"])
+        self.reported_ns: int | None = None  # the latest vision instant the vision chain reported
         self.needs_corridor = "vision" in (p["lateral_source"], p["turn_trigger"])
         self.odom_raw: bytes | None = None
         self.range_raw: bytes | None = None
@@ -81,7 +87,16 @@ class PlannerNode(Node):
             f"{p['heading_source']}, lateral {p['lateral_source']}, turn trigger {p['turn_trigger']}")
 
     def on_odom(self, raw: bytes) -> None:
+        """Keeps the latest /odom. At a vision instant, with the failsafe due and the vision chain silent
+        since the instant before (a hung renderer or vision: the lockstep timed out), the instant is
+        answered at once: the landing goes on without the chain."""
         self.odom_raw = raw
+        t = contract.cdr_stamp_ns(raw)
+        if t % self.vision_ns or t in self.answered or not self.safety.uses_vision:
+            return
+        silent = self.reported_ns is None or self.reported_ns < t - self.vision_ns
+        if self.safety.failsafe.due(t / 1e9) and silent:
+            self.answer(deserialize_message(raw, Odometry).header.stamp, None, None)
 
     def on_range(self, raw: bytes) -> None:
         self.range_raw = raw
@@ -104,6 +119,8 @@ class PlannerNode(Node):
     def _collect(self, stamp, **parts) -> None:
         """An accepted frame is answered once its pose (and corridor pose, if used) came too."""
         t = stamp_ns(stamp)
+        if "accepted" in parts:
+            self.reported_ns = t if self.reported_ns is None else max(t, self.reported_ns)
         if t in self.answered:
             return
         frame = self.frames.setdefault(t, {})
@@ -130,7 +147,9 @@ class PlannerNode(Node):
         fix = None if corridor is None else corridor_fix(corridor, p_world_cam(R_world_base, position) - position)
         was_complete = self.planner.phase is Phase.COMPLETE
         was_first = self.planner.phase is Phase.FIRST_CORRIDOR
-        sp = self.planner.advance_setpoint(position, R_world_base, R_BASE_CAM, R_cam_world, range_front, fix)
+        sp = self.safety.advance_setpoint(t / 1e9, position, R_world_base, R_BASE_CAM, R_cam_world, range_front, fix)
+        for event in self.safety.events:
+            self.get_logger().warning(f"t={t / 1e9:.3f} s: {event}")
         msg = PoseStamped()
         msg.header.stamp = stamp
         msg.header.frame_id = WORLD_FRAME
@@ -145,20 +164,23 @@ class PlannerNode(Node):
         self.publish_diagnostics(stamp)
 
     def publish_diagnostics(self, stamp) -> None:
-        c = self.planner.counters
+        c, sc, fs = self.planner.counters, self.safety.counters, self.safety.failsafe
         pp = self.planner.params
-        complete = self.planner.phase is Phase.COMPLETE
+        phase = self.safety.phase
         turn = self.planner.turn_position
-        values = {"phase": self.planner.phase.value, "updates": c.updates, "accepted": c.accepted,
+        values = {"phase": phase.value, "updates": c.updates, "accepted": c.accepted,
                   "fallbacks": c.fallbacks, "held_without_vision": c.held_without_vision,
                   "corridor_fixes": c.corridor_fixes, "corridor_dead_reckoned": c.corridor_dead_reckoned,
                   "corridor_outliers": c.corridor_outliers,
                   "turn_position": "" if turn is None else " ".join(f"{v:.3f}" for v in turn),
                   "heading_source": pp.heading_source, "lateral_source": pp.lateral_source,
                   "turn_trigger": pp.turn_trigger, "turn_distance_m": pp.turn_distance_m,
-                  "stop_distance_m": pp.stop_distance_m}
-        status = DiagnosticStatus(level=DiagnosticStatus.OK, name=contract.PLANNER_STATUS,
-                                  message="mission complete" if complete else "flying",
+                  "stop_distance_m": pp.stop_distance_m, "setpoints_clamped": sc.setpoints_clamped,
+                  "holds_end_wall": sc.holds_end_wall, "holds_rejected": sc.holds_rejected,
+                  "failsafe_landing_s": "" if fs.landing_s is None else f"{fs.landing_s:.3f}"}
+        message = {Phase.COMPLETE: "mission complete", Phase.LANDING: "failsafe landing"}.get(phase, "flying")
+        status = DiagnosticStatus(level=DiagnosticStatus.WARN if phase is Phase.LANDING else DiagnosticStatus.OK,
+                                  name=contract.PLANNER_STATUS, message=message,
                                   hardware_id="setpoint_planner",
                                   values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
         array = DiagnosticArray(status=[status])

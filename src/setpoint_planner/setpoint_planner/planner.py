@@ -24,6 +24,7 @@ class Phase(Enum):
     FIRST_CORRIDOR = "first_corridor"
     LAST_CORRIDOR = "last_corridor"
     COMPLETE = "complete"
+    LANDING = "landing"  # the vision-loss failsafe (safety.py): the planner core never enters it
 
 
 @dataclass(frozen=True)
@@ -53,6 +54,7 @@ class CorridorFix:
     lateral_m: float | None  # camera's offset from the centre line, + to the left of `along`
     end_m: float | None      # distance ahead to the end wall
     camera_offset: np.ndarray  # camera minus base_link position, odometry frame (the pose is the camera's)
+    width_m: float | None = None  # the corridor's width the vision tracks
 
 
 @dataclass(frozen=True)
@@ -193,7 +195,7 @@ class CorridorPlanner:
         update while the odometry keeps drifting. Over missed poses, by one update more at most: the
         drift stays correlated over about one update (lag-1 correlation 0.2-0.8 in mems)."""
         if self.params.lateral_source == "vision" and self.centre_line is not None:
-            lateral = self._axes()[1]
+            lateral = self.axes()[1]
             centre = self.centre_line
             if self.centre_measured:
                 ahead = min(self.counters.updates - self.centre_update, 1) + self.params.drift_lead
@@ -212,7 +214,7 @@ class CorridorPlanner:
         elif self.R_world_corridor is not None:
             self.counters.fallbacks += 1
 
-    def _axes(self, axis: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    def axes(self, axis: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Forward and left axes in the odometry frame, horizontal, unit, of the corridor along `axis`
         (corridor frame; default the current corridor's)."""
         forward = advance_step(self.R_world_corridor, self.corridor_axis() if axis is None else axis, 1.0)
@@ -233,7 +235,7 @@ class CorridorPlanner:
             self.counters.corridor_dead_reckoned += self.centre_line is not None or self.end_wall is not None
             return
         self.counters.corridor_fixes += 1
-        forward, left = self._axes()
+        forward, left = self.axes()
         camera = position + fix.camera_offset
         if fix.lateral_m is not None:
             centre = camera - fix.lateral_m * left
@@ -260,7 +262,7 @@ class CorridorPlanner:
             self.counters.corridor_dead_reckoned += 1
             return
         self.counters.corridor_fixes += 1
-        forward, left = self._axes(FIRST_AXIS)
+        forward, left = self.axes(FIRST_AXIS)
         camera = position + fix.camera_offset
         if fix.lateral_m is not None:
             self.setpoint -= float(left @ (self.setpoint - camera) + fix.lateral_m) * left
@@ -275,13 +277,13 @@ class CorridorPlanner:
             return range_front
         if self.end_wall is None or self.end_sightings < END_WALL_SIGHTINGS:
             return math.inf
-        return float(self._axes()[0] @ (self.end_wall - position))
+        return float(self.axes()[0] @ (self.end_wall - position))
 
     def _take_turn(self, position: np.ndarray, ahead: float) -> None:
         """Put the setpoint on the next corridor's centre line, turn the yaw by 90 deg and switch axis
         (seed §5.3). The advance along the new axis waits until the vehicle faces it: the corner is
         not cut, and the front range looks down the new corridor before it can end the mission."""
-        forward = self._axes()[0]
+        forward = self.axes()[0]
         along = float(forward @ (position - self.setpoint)) + ahead - self.params.turn_offset_m
         self.setpoint = self.setpoint + along * forward
         turned = self.R_world_corridor @ self.corridor_axis_after_turn()
