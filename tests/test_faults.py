@@ -51,14 +51,23 @@ def test_bad_scene_files_exit_2_before_any_node(tmp_path, corridor, fragment):
     assert "[sim] started" not in run.stdout
 
 
-def test_every_render_failing_exits_4_and_counts_the_failures(tmp_path):
-    run = sim([*SMALL, "--duration", "5", "--out", str(tmp_path / "bags"), "--name", "norender",
+def test_every_render_failing_lands_by_failsafe_and_exits_4(tmp_path):
+    """No image ever (the default duration, 150 s): the planner holds, lands once vision_timeout_s (5 s)
+    has passed without an accepted frame (1.5 m at 0.3 m/s), the simulator stops on the touchdown, and
+    the run ends there, exit 4, no crash."""
+    run = sim([*SMALL, "--out", str(tmp_path / "bags"), "--name", "norender",
                "--param", "render_node:povray_executable:=/bin/false"], tmp_path)
     assert run.returncode == EXIT_VISION, run.stdout + run.stderr
     summary = json.loads((tmp_path / "bags" / "norender" / "summary.json").read_text())
-    instants = round(summary["sim_time_s"]) + 1  # vision every 1 s from t_0 = 0
+    assert not summary["crashed"] and summary["failsafe_landing_s"] == 5.0
+    assert 10.0 < summary["landed_at_s"] < 12.5 and summary["sim_time_s"] == summary["landed_at_s"]  # ended early
+    instants = int(summary["sim_time_s"]) + 1  # vision every 1 s from t_0 = 0
     assert summary["render_failures"] == instants and summary["vision_frames"] == 0
+    assert summary["holds_rejected"] == 0 and summary["min_wall_clearance_m"] > 0.9  # held, then down
     assert "the vision chain failed" in run.stderr and re.search(r"render failures [1-9]", run.stdout)
+    logs = tmp_path / "bags" / "norender" / "logs"
+    assert "t=5.000 s: vision lost: no accepted frame for 5.0 s" in (logs / "planner_node.log").read_text()
+    assert "LANDED at t=" in (logs / "dynamics_node.log").read_text()
     leftovers = [p.name for p in tmp_path.iterdir() if p.name != "bags"]
     assert leftovers == [], f"temporary folders left behind: {leftovers}"
 

@@ -102,6 +102,7 @@ class SafePlanner:
     width_m: float | None = None      # the current corridor's width, as the vision tracks it
     rejected_in_row: int = 0
     holding: str | None = None        # the hold in force ('end wall', 'rejected'), if any
+    clamping: bool = False            # the last setpoint was clamped
     events: list[str] = field(default_factory=list)  # this update's log lines
 
     def __post_init__(self) -> None:
@@ -159,8 +160,8 @@ class SafePlanner:
         pl = self.planner
         if pl.phase is not phase_before:
             self.width_m = None
-        elif fix is not None and fix.width_m is not None and pl.aligned and np.allclose(fix.along,
-                                                                                        pl.corridor_axis()):
+        elif (fix is not None and fix.width_m is not None and fix.width_m > 0.0 and pl.aligned
+              and np.allclose(fix.along, pl.corridor_axis())):
             self.width_m = fix.width_m
 
     def _hold(self, position: np.ndarray) -> bool:
@@ -184,7 +185,8 @@ class SafePlanner:
         return kind is not None
 
     def _clamp(self, setpoint: np.ndarray) -> np.ndarray:
-        """`setpoint` at least wall_margin_m inside the walls the vision placed (counted and logged if moved)."""
+        """`setpoint` at least wall_margin_m inside the walls the vision placed (counted if moved; logged as
+        a clamp begins)."""
         pl, margin = self.planner, self.params.wall_margin_m
         if pl.R_world_corridor is None:
             return setpoint
@@ -199,5 +201,8 @@ class SafePlanner:
         moved = float(np.linalg.norm(out - setpoint))
         if moved > 1e-9:
             self.counters.setpoints_clamped += 1
-            self.events.append(f"setpoint clamped by {moved:.2f} m to wall_margin_m {margin} m inside the walls seen")
+            if not self.clamping:
+                self.events.append(f"setpoint clamped by {moved:.2f} m to wall_margin_m {margin} m inside the "
+                                   "walls seen")
+        self.clamping = moved > 1e-9
         return out

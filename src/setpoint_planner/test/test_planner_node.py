@@ -76,9 +76,10 @@ def corridor(t_ns: int, lateral: float, end: float | None) -> PoseWithCovariance
     msg.header.frame_id = "corridor_+x"
     msg.pose.pose.position.x = end if end is not None else math.nan
     msg.pose.pose.position.y = lateral
+    msg.pose.pose.orientation.z = 2.4  # the tracked width
     cov = [0.0] * 36
     cov[contract.CORRIDOR_END] = 1e-4 if end is not None else -1.0
-    cov[contract.CORRIDOR_LATERAL] = 1e-4
+    cov[contract.CORRIDOR_LATERAL] = cov[contract.CORRIDOR_WIDTH] = 1e-4
     msg.pose.covariance = cov
     return msg
 
@@ -92,7 +93,7 @@ def test_accepted_frame_waits_for_its_corridor_pose_and_is_centred(harness):
     assert spin_until(lambda: len(setpoints) == 1)
     sp = setpoints[0].pose.position
     assert (sp.x, sp.y, sp.z) == pytest.approx((6.0, 0.0, 1.5), abs=1e-6)  # one step ahead, on the centre line
-    assert node.planner.end_wall[0] == pytest.approx(25.0, abs=1e-6)
+    assert node.planner.end_wall[0] == pytest.approx(25.0, abs=1e-6) and node.safety.width_m == pytest.approx(2.4)
     # Next frame: rejected, then accepted with nothing usable: dead-reckoned from the first.
     pubs[contract.VP_STATUS].publish(stamped(DiagnosticArray(status=[DiagnosticStatus(
         level=DiagnosticStatus.WARN, message="rejected: few_planes")]), 2_000_000_000))
@@ -103,3 +104,23 @@ def test_accepted_frame_waits_for_its_corridor_pose_and_is_centred(harness):
     assert values["corridor_fixes"] == "1" and values["corridor_dead_reckoned"] == "2"
     assert values["turn_trigger"] == "vision" and values["lateral_source"] == "vision"
     assert setpoints[-1].pose.position.y == pytest.approx(0.0, abs=1e-6)
+
+
+def test_a_silent_vision_chain_still_lands_on_the_odometry_stamps(harness):
+    """No status, pose or render report ever (a hung renderer: the lockstep times out at every instant):
+    the planner answers nothing until vision_timeout_s (5 s) has passed since the first instant, then
+    answers each vision instant from /odom alone with the landing setpoint."""
+    node, pubs, setpoints, diags, spin_until = harness
+    odom = Odometry()
+    odom.pose.pose.position.x, odom.pose.pose.position.y, odom.pose.pose.position.z = 5.0, 0.3, 1.5
+    odom.pose.pose.orientation.w = 1.0
+    for k in range(1, 8):
+        pubs[contract.ODOM].publish(stamped(odom, k * 1_000_000_000))
+        spin_until(lambda k=k: len(setpoints) >= k - 4, timeout=0.5 if k < 5 else 10.0)
+    assert [round(m.header.stamp.sec) for m in setpoints] == [5, 6, 7]
+    assert [m.pose.position.z for m in setpoints] == pytest.approx([1.5, 1.2, 0.9])
+    assert all((m.pose.position.x, m.pose.position.y) == pytest.approx((5.0, 0.3)) for m in setpoints)
+    assert spin_until(lambda: len(diags) == 3)
+    values = {kv.key: kv.value for kv in diags[-1].values}
+    assert values["phase"] == "landing" and values["failsafe_landing_s"] == "5.000"
+    assert diags[-1].message == "failsafe landing" and diags[-1].level == DiagnosticStatus.WARN
