@@ -160,6 +160,12 @@ def summarise(name: str, rows: list[dict], width: float) -> dict:
     )
 
 
+def corridor_defaults() -> dict:
+    """The corridor pose's parameters in config/corridor.yaml."""
+    data = yaml.safe_load((share_dir("vp_attitude") / "config" / "corridor.yaml").read_text())
+    return data["vp_attitude_node"]["ros__parameters"]["corridor"]
+
+
 def parse_set(items: list[str]) -> tuple[dict, dict]:
     """--set name=value (VpParams) and corridor.name=value (CorridorParams)."""
     vp, cor = {}, {}
@@ -186,8 +192,7 @@ def main() -> None:
     camera = SimulatedCamera(CameraSettings(lens=args.lens, width=w, height=h))
     vp_over, cor_over = parse_set(args.set)
     vp = VpParams.load().replace(**vp_over)
-    defaults = yaml.safe_load((share_dir("vp_attitude") / "config" / "corridor.yaml").read_text())
-    cp = CorridorParams(**(defaults["vp_attitude_node"]["ros__parameters"]["corridor"] | cor_over))
+    cp = CorridorParams(**(corridor_defaults() | cor_over))
     summaries, records = [], {}
     for name in args.scenes:
         scene = load_scene(name)

@@ -103,7 +103,7 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     h = float(p_odom_cam[2])
     along_planes = np.flatnonzero(lines.labels == axis)
     across_planes = np.flatnonzero(lines.labels == 1 - axis)
-    args = (n_C, rays_C, lines.point_plane)
+    args = (n_C, junctions.rays_by_plane(rays_C, lines.point_plane))
     floor_sides = junctions.candidates(*args, along_planes, 0, True, h, p)
     texture = junctions.floor_texture(rays_C, lines.point_plane, lines.labels, axis, h,
                                       math.sin(math.radians(p.min_depression_deg)))

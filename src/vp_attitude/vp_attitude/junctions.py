@@ -39,6 +39,9 @@ REFERENCE_F; in proportion to f below it: an edge's pixels)."""
 SKIRTING_TOLERANCE = 0.015
 """Once the skirting's height is measured, its top edge lies within this share of h / (h - s)."""
 
+SKIRTING_FACE_SHARE = 0.3
+"""A skirting's face has under this share of the floor texture of the floor beside it."""
+
 SKIRTING_RATIO = (1.03, 1.16)
 """An along line this many times a junction's distance away, on its side, is the skirting's
 top edge (skirting heights 0.05-0.2 m at flight heights)."""
@@ -55,27 +58,42 @@ class Verdict:
 
 def floor_texture(rays_C: np.ndarray, point_plane: np.ndarray, labels: np.ndarray, along_label: int,
                   h: float, min_depression: float) -> np.ndarray:
-    """(M, 2) floor-plane (x, y) in C of the edge pixels that may be floor texture: below the
-    horizon, on no line along the corridor and on no vertical line."""
+    """Sorted floor-plane y (C) of the edge pixels that may be floor texture within BAND_ALONG_M of
+    the camera along the corridor: below the horizon, on no line along it and on no vertical line."""
     plane_label = np.where(point_plane >= 0, labels[np.maximum(point_plane, 0)], -1)
     keep = (rays_C[:, 2] < -min_depression) & (plane_label != along_label) & (plane_label != 2)
     r = rays_C[keep]
-    return r[:, :2] * (h / -r[:, 2])[:, None]
+    scale = h / -r[:, 2]
+    near = np.abs(r[:, 0] * scale) <= BAND_ALONG_M
+    return np.sort(r[near, 1] * scale[near])
 
 
-def verdict(position: float, texture_xy: np.ndarray, min_texture: int) -> Verdict:
+def band_count(texture_y: np.ndarray, side: float, near: float, far: float) -> int:
+    """Floor-texture pixels (`floor_texture`) of one side between |y| = near and far."""
+    lo, hi = (near, far) if side > 0.0 else (-far, -near)
+    return int(np.searchsorted(texture_y, hi, "right") - np.searchsorted(texture_y, lo, "left"))
+
+
+def verdict(position: float, texture_y: np.ndarray, min_texture: int) -> Verdict:
     """Floor texture on both sides of the side line at y = `position`, within BAND_ALONG_M of the
     camera along it (a wall stands on its junction everywhere; `min_texture`: see MIN_TEXTURE)."""
-    side = 1.0 if position > 0.0 else -1.0
-    d = side * (texture_xy[:, 1] - position)
-    on = np.abs(texture_xy[:, 0]) <= BAND_ALONG_M
-    inner = int(np.count_nonzero(on & (-d >= BAND_M[0]) & (-d <= BAND_M[1])))
-    outer = int(np.count_nonzero(on & (d >= BAND_M[0]) & (d <= BAND_M[1])))
+    side, a = (1.0 if position > 0.0 else -1.0), abs(position)
+    inner = band_count(texture_y, side, a - BAND_M[1], a - BAND_M[0])
+    outer = band_count(texture_y, side, a + BAND_M[0], a + BAND_M[1])
     if outer >= min_texture and outer >= MARKING_SHARE * inner:
         return Verdict("marking", inner, outer)
     if inner >= min_texture:
         return Verdict("junction", inner, outer)
     return Verdict("unknown", inner, outer)
+
+
+def is_top_edge(position: float, foot: float, texture_y: np.ndarray, min_texture: int) -> bool:
+    """Whether a lone line at `position` is the skirting's top edge of a foot at `foot` that was
+    not seen (a pale skirting on a pale floor): the band between them is the skirting's face, with
+    under SKIRTING_FACE_SHARE of the floor texture of a band as wide inside the foot."""
+    side, a, b = (1.0 if position > 0.0 else -1.0), abs(position), abs(foot)
+    inside = band_count(texture_y, side, 2.0 * b - a, b)
+    return inside >= min_texture and band_count(texture_y, side, b, a) < SKIRTING_FACE_SHARE * inside
 
 
 def is_skirting_of(top: float, junction: float) -> bool:
@@ -95,15 +113,26 @@ class Candidate:
     support: int
 
 
-def candidates(normals_C: np.ndarray, rays_C: np.ndarray, point_plane: np.ndarray, planes: np.ndarray,
-                family: int, floor: bool, h: float, p: CorridorParams) -> list[Candidate]:
-    """Long floor (z = -h) or ceiling (z = +h) lines of C direction `family` (0 along, 1 across)."""
+def rays_by_plane(rays_C: np.ndarray, point_plane: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The edge pixels' rays grouped by plane: the rays sorted by plane, and where each plane's
+    run starts (plane k: rays[starts[k]:starts[k + 1]])."""
+    order = np.argsort(point_plane, kind="stable")
+    n_planes = int(point_plane.max()) + 1 if len(point_plane) else 0
+    starts = np.searchsorted(point_plane[order], np.arange(n_planes + 1))
+    return rays_C[order], starts
+
+
+def candidates(normals_C: np.ndarray, grouped: tuple[np.ndarray, np.ndarray], planes: np.ndarray,
+               family: int, floor: bool, h: float, p: CorridorParams) -> list[Candidate]:
+    """Long floor (z = -h) or ceiling (z = +h) lines of C direction `family` (0 along, 1 across);
+    `grouped`: `rays_by_plane`."""
+    rays, starts = grouped
     other = 1 - family  # the horizontal coordinate that places the line
     sin_min = math.sin(math.radians(p.min_depression_deg))
     sigma = math.radians(p.line_sigma_deg)
     out = []
     for k in planes:
-        r = rays_C[point_plane == k]
+        r = rays[starts[k]:starts[k + 1]] if k + 1 < len(starts) else rays[:0]
         r = r[r[:, 2] < -sin_min] if floor else r[r[:, 2] > sin_min]
         n = normals_C[k]
         if len(r) < 2 or abs(n[other]) < 1e-9:
@@ -162,7 +191,8 @@ def side_junction(cands: list[Candidate], side: float, p: CorridorParams, textur
     inside it and none beyond (a dado's top edge lies outside it once assumed on the floor), on
     which the skirting is measured; else the innermost the texture says nothing of (a floor
     without visible joints). Where the skirting spans fewer than RESOLVED_PX pixels its foot and top merge
-    into the top edge, which is placed back at its foot."""
+    into the top edge, which is placed back at its foot; so is a lone line with the skirting's face
+    inside it (`is_top_edge`: a pale foot not seen)."""
     own = physical_lines([c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m
                           and c.hi >= -p.near_m], 0.5 * p.side_gate_m)
     s, h, pixel, measured = skirting
@@ -181,8 +211,10 @@ def side_junction(cands: list[Candidate], side: float, p: CorridorParams, textur
     top = next((t for t, _ in kept if solid and is_skirting_of(t.position, line.position)), None)
     if top is not None:
         return SidePick(line, True, markings, h * (1.0 - line.position / top.position))
-    if _skirting_px(s, h, line.position, pixel) < RESOLVED_PX:
-        line = Candidate(line.position * (h - s) / h, line.variance, line.lo, line.hi, line.support)
+    foot = line.position * (h - s) / h
+    if _skirting_px(s, h, line.position, pixel) < RESOLVED_PX or (
+            measured and is_top_edge(line.position, foot, texture, min_texture)):
+        line = Candidate(foot, line.variance, line.lo, line.hi, line.support)
     return SidePick(line, bool(solid), markings, None)
 
 
