@@ -137,14 +137,15 @@ def corridor_summary(bag: Path, run: RunData, scene: Scene) -> tuple[dict, tuple
     t, err = corridor_errors(cr, run, scene)
     turn_error, stop_error = turn_and_stop_errors(cr, run, scene)
 
-    def median(col: int, absolute: bool = True) -> float | None:
+    def percentile(col: int, q: float = 50.0) -> float | None:
         v = err[:, col][np.isfinite(err[:, col])] if len(err) else np.zeros(0)
-        return float(np.median(np.abs(v) if absolute else v)) if len(v) else None
+        return float(np.percentile(np.abs(v), q)) if len(v) else None
 
     keys = {
-        "lateral_estimate_error_median_m": median(1),
-        "height_estimate_error_median_m": median(2),
-        "end_distance_error_median_pct": median(0),
+        "lateral_estimate_error_median_m": percentile(1),
+        "lateral_estimate_error_p95_m": percentile(1, 95.0),
+        "height_estimate_error_median_m": percentile(2),
+        "end_distance_error_median_pct": percentile(0),
         "turn_trigger": run.planner.get("turn_trigger"),
         "lateral_source": run.planner.get("lateral_source"),
         "turn_error_m": turn_error,
