@@ -1,5 +1,5 @@
-"""Every node in one process flies test_turn: progress, the turn and the stop from the vision's corridor
-pose with the range sensor off, no crash, and a complete bag."""
+"""Every node in one process flies test_turn, and its furnished twin: progress, the turn and the stop from
+the vision's corridor pose with the range sensor off, no crash, and a complete bag."""
 import time
 from collections import Counter
 
@@ -30,7 +30,12 @@ def params(**values):
 
 @pytest.fixture
 def flight(ros, tmp_path):
-    """Fly test_turn at 320x240 until the mission completes (or 120 s of wall time). The range
+    """test_turn at 320x240 (see `fly`)."""
+    return fly(ros, tmp_path, "test_turn")
+
+
+def fly(ros, tmp_path, scene: str) -> tuple:
+    """Fly `scene` at 320x240 until the mission completes (or 120 s of wall time). The range
     sensor is off: with range_max_m 0.1 m every /range/front reading is +inf."""
     ctx, executor, nodes = ros
     import rclpy
@@ -40,10 +45,10 @@ def flight(ros, tmp_path):
     for topic, msgtype in CONTRACT_TOPICS.items():
         counter.create_subscription(message_class(msgtype), topic, lambda _, t=topic: seen.update([t]), QOS, raw=True)
     recorder = RecorderNode(context=ctx, parameter_overrides=[SIM, *params(bag_path=str(tmp_path / "run"))])
-    planner = PlannerNode(context=ctx, parameter_overrides=[SIM, *params(scene="test_turn")])
+    planner = PlannerNode(context=ctx, parameter_overrides=[SIM, *params(scene=scene)])
     vision = VpAttitudeNode(context=ctx, parameter_overrides=[SIM])
-    render = RenderNode(context=ctx, parameter_overrides=[SIM, *params(scene="test_turn", width=320, height=240)])
-    dynamics = DynamicsNode(context=ctx, parameter_overrides=params(scene="test_turn", startup_settle_s=0.5,
+    render = RenderNode(context=ctx, parameter_overrides=[SIM, *params(scene=scene, width=320, height=240)])
+    dynamics = DynamicsNode(context=ctx, parameter_overrides=params(scene=scene, startup_settle_s=0.5,
                                                                       range_max_m=0.1))
     for node in (counter, recorder, planner, vision, render, dynamics):
         executor.add_node(node)
@@ -94,3 +99,18 @@ def test_flies_through_the_turn_and_records_everything(flight):
     assert keys["lateral_estimate_error_median_m"] < 0.03 and keys["height_estimate_error_median_m"] < 0.03
     assert keys["end_distance_error_median_pct"] < 12.0
     assert keys["turn_error_m"] <= 1.0  # within one vision step of the range rule's instant
+
+
+def test_flies_the_furnished_turn_at_low_resolution(ros, tmp_path):
+    """furnished_test_turn: a lane line inside the left wall and cabinets hiding the right wall's
+    junction for 3.5 m; at 320x240 the vision's corridor pose still takes the vehicle round the turn."""
+    planner, dynamics, _, bag = fly(ros, tmp_path, "furnished_test_turn")
+    assert not dynamics.crashed
+    assert planner.planner.phase is Phase.COMPLETE and planner.planner.turn_position is not None
+    x, y, _ = dynamics.sim.state[:3]
+    assert 6.0 < x < 7.6 and 2.8 < y < 5.0
+    scene = load_scene("furnished_test_turn")
+    run = read_run(bag)
+    keys, _ = corridor_summary(bag, run, scene)
+    assert keys["lateral_estimate_error_median_m"] < 0.05
+    assert max(scene.lateral_deviation(run.position[:, :2])) < 0.25

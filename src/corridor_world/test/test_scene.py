@@ -101,3 +101,14 @@ def test_the_benchmark_scenes_load_with_their_distractors():
     assert {30.0, 45.0, 60.0} <= slanted
     yaws = {abs(e.yaw_deg) for s in stress for e in s.exterior if e.kind == "building"}
     assert any(20.0 <= y <= 35.0 for y in yaws) and sum(s.sun is not None for s in stress) >= 3
+
+
+def test_the_furnished_scenes_have_what_real_buildings_have():
+    folder = Path(__file__).resolve().parents[3] / "benchmarks" / "scenes"
+    furnished = [load_scene(str(p)) for p in sorted(folder.glob("furnished_*.yaml"))]
+    assert len(furnished) >= 8
+    assert {s.turn for s in furnished} == {"left", "right"}
+    assert {1.6, 3.5} <= {s.width for s in furnished}
+    assert sum(s.include_sdl is not None for s in furnished) >= 4          # floor markings
+    tall = [p for s in furnished for p in s.props if p.shape == "box" and p.size[2] >= 1.8]
+    assert len(tall) >= 10                                                  # shelving, lockers along a wall
