@@ -152,6 +152,11 @@ def _lateral(seen: dict, solid: bool, h: float, h_var: float, tracker: CorridorT
 WIDER_FRAMES = 3
 """Consecutive frames a wider pair of solid junctions is seen before the width restarts from it."""
 
+WIDER_MAX = 1.35
+"""A pair wider than this many times the tracked width never restarts it (furniture 0.4-0.6 m
+deep hides at most a quarter of a corridor; a pair twice as wide has a line beyond a wall: a
+bed's top edge placed on the floor took one flight's width from 2.7 to 5.3 m and into a wall)."""
+
 WIDTH_TOLERANCE = 0.1
 """Two floor junctions whose width differs from the tracked one by more than this share are
 not the corridor's walls (a line of the crossing corridor, a doorway's edge)."""
@@ -164,14 +169,14 @@ def _offset(seen: dict, solid: bool, h: float, h_var: float, tracker: CorridorTr
 
     The width is one number per corridor: a pair of another width has furniture on one side (its
     foot is a floor line a wall seems to stand on) or a line that is not the wall, and only the
-    side still at its tracked wall counts. A wider pair of solid junctions (`solid`: floor inside
-    them and none beyond) that persists for WIDER_FRAMES frames is the walls behind furniture
-    that was seen first: the width restarts from it."""
+    side still at its tracked wall counts. A pair of solid junctions (`solid`: floor inside them
+    and none beyond) up to WIDER_MAX times wider, persisting for WIDER_FRAMES frames, is the walls
+    behind furniture that was seen first: the width restarts from it."""
     W = tracker.width
     if 1.0 in seen and -1.0 in seen:
         yl, yr = seen[1.0], seen[-1.0]
         width = yl.position - yr.position
-        wider = W is not None and width > (1.0 + WIDTH_TOLERANCE) * W
+        wider = W is not None and (1.0 + WIDTH_TOLERANCE) * W < width <= WIDER_MAX * W
         if wider and tracker.wider_pair(width if solid else None) >= WIDER_FRAMES:
             tracker.reset_width()
             W = None
