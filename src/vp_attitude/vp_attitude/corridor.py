@@ -14,12 +14,10 @@ two ceiling ones) into an offset when a floor junction is not seen.
 
 Junction lines are picked by direction label and place on the sphere: below (floor) or
 above (ceiling) the horizon, left or right; long lines only (floor tiles, door frames and
-columns give short ones), near the camera along the corridor; the innermost floor line
-per side (a skirting's or dado's top edge lies outside it once assumed on the floor); for
-the end wall, the wide across-corridor floor line ahead nearest the side junctions' end
-(or that end itself, when only the skirting's edge above it was seen). `CorridorTracker` keeps a
+columns give short ones), near the camera along the corridor; which floor line is a wall's
+junction, and the end wall's with its skirting, is junctions.py's. `CorridorTracker` keeps a
 pick only when it agrees with the previous frames in the odometry frame (furniture and
-door-frame lines do not persist at one place). Pure NumPy, no ROS.
+door-frame lines do not persist at one place), and tracks the width. Pure NumPy, no ROS.
 """
 from __future__ import annotations
 
