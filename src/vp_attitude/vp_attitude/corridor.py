@@ -170,11 +170,9 @@ def _offset(seen: dict, solid: bool, h: float, h_var: float, tracker: CorridorTr
 
     The width is one number per corridor: a pair of another width has furniture on one side (its
     foot is a floor line a wall seems to stand on) or a line that is not the wall, and only the
-    side still at its tracked wall counts. The width starts from a pair of solid junctions
-    (`solid`: floor inside them and none beyond; a line on a wall or a bench's top edge, placed on
-    the floor far out, has no floor inside it). A pair of solid junctions up to WIDER_MAX times
-    wider, persisting for WIDER_FRAMES frames, is the walls behind furniture that was seen first:
-    the width restarts from it."""
+    side still at its tracked wall counts. A pair of solid junctions (`solid`: floor inside them
+    and none beyond) up to WIDER_MAX times wider, persisting for WIDER_FRAMES frames, is the walls
+    behind furniture that was seen first: the width restarts from it."""
     W = tracker.width
     if 1.0 in seen and -1.0 in seen:
         yl, yr = seen[1.0], seen[-1.0]
@@ -183,7 +181,7 @@ def _offset(seen: dict, solid: bool, h: float, h_var: float, tracker: CorridorTr
         if wider and tracker.wider_pair(width if solid else None) >= WIDER_FRAMES:
             tracker.reset_width()
             W = None
-        if (W is None and solid) or (W is not None and abs(width - W) <= WIDTH_TOLERANCE * W):
+        if W is None or abs(width - W) <= WIDTH_TOLERANCE * W:
             tracker.update_width(width, yl.variance + yr.variance + (width / h) ** 2 * h_var)
             mid = 0.5 * (yl.position + yr.position)
             return -mid, 0.25 * (yl.variance + yr.variance) + (mid / h) ** 2 * h_var, "floor_pair"

@@ -184,30 +184,31 @@ class SidePick:
 
 def side_junction(cands: list[Candidate], side: float, p: CorridorParams, texture: np.ndarray, min_texture: int,
                   skirting: tuple[float, float, float, bool]) -> SidePick:
-    """The side's floor junction. Of the long lines coming near the camera, markings dropped (floor
-    texture beyond them), a wall is told by its skirting first, once the skirting's height is
-    measured: the innermost line with the skirting's top edge beside it (`skirting`: its height s,
-    whether measured, the camera's height h and the pixel's angle); else the innermost with floor
-    inside it and none beyond (a dado's top edge lies outside it once assumed on the floor), on
-    which the skirting is measured; else the innermost the texture says nothing of (a floor
-    without visible joints). Where the skirting spans fewer than RESOLVED_PX pixels its foot and top merge
-    into the top edge, which is placed back at its foot; so is a lone line with the skirting's face
-    inside it (`is_top_edge`: a pale foot not seen)."""
+    """The side's floor junction. Of the long lines coming near the camera, a wall is told by its
+    skirting first, once the skirting's height is measured: the innermost line with the skirting's
+    top edge beside it (`skirting`: its height s, whether measured, the camera's height h and the
+    pixel's angle); else the innermost (a skirting's or a dado's top edge lies outside it once
+    assumed on the floor), solid if it has floor inside and none beyond, on which the skirting is
+    measured. Lines with floor texture beyond them (`verdict`: markings) are counted, not dropped:
+    a wall's foot with texture on the wall above it (sun stripes, blinds' shadows) reads as one,
+    and dropping it took the next line out, far beyond the wall, into three stress flights' width.
+    Where the skirting spans fewer than RESOLVED_PX pixels its foot and top merge into the top
+    edge, which is placed back at its foot; so is a lone line with the skirting's face inside it
+    (`is_top_edge`: a pale foot not seen)."""
     own = physical_lines([c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m
                           and c.hi >= -p.near_m], 0.5 * p.side_gate_m)
     s, h, pixel, measured = skirting
     kinds = [verdict(c.position, texture, min_texture).kind for c in own]
-    kept = [(c, k) for c, k in zip(own, kinds) if k != "marking"]
-    markings = len(own) - len(kept)
+    kept = list(zip(own, kinds))
+    markings = kinds.count("marking")
     window = h / (h - s) * (1.0 - SKIRTING_TOLERANCE), h / (h - s) * (1.0 + SKIRTING_TOLERANCE)
     for c, _ in kept if measured else ():
         top = next((t for t in own if window[0] < t.position / c.position < window[1]), None)
         if top is not None:
             return SidePick(c, True, markings, h * (1.0 - c.position / top.position))
-    solid = [c for c, k in kept if k == "junction"]
     if not kept:
         return SidePick(None, False, markings, None)
-    line = (solid or [kept[0][0]])[0]
+    line, solid = kept[0][0], kept[0][1] == "junction"
     top = next((t for t, _ in kept if solid and is_skirting_of(t.position, line.position)), None)
     if top is not None:
         return SidePick(line, True, markings, h * (1.0 - line.position / top.position))
