@@ -10,4 +10,3 @@ vp_attitude_node:
       side_gate_m: 0.08         # a side junction agrees with the previous frames within this (the odometry drifts a few cm between frames), metres
       end_gate_ratio: 0.05      # an end-wall junction agrees with the previous frames within this share of its distance
       end_margin_m: 0.3         # a side junction ending this far before the end wall leaves an opening, metres
-      min_height_m: 0.8         # no corridor pose with the camera lower (the take-off): a skirting's top edge lies h / (h - s) beyond its foot once placed on the floor, 1.5 times at 0.3 m, and a width measured there started three stress flights at 1.5 times the corridor's, metres

@@ -92,16 +92,13 @@ class FrameLines:
 
 def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndarray, height_var: float,
                   tracker: CorridorTracker) -> CorridorPose:
-    """The frame's corridor pose. h = p_odom_cam[2] (the rangefinder height of the camera; below
-    `min_height_m` nothing is placed); the odometry pose places the lines in a fixed frame for
-    the tracker's consistency test."""
+    """The frame's corridor pose. h = p_odom_cam[2] (the rangefinder height of the camera);
+    the odometry pose places the lines in a fixed frame for the tracker's consistency test."""
     p = tracker.params
     R_C_cam, axis, sign = corridor_frame(lines.R_cam_world, lines.R_base_cam)
     tracker.start_frame((axis, sign), R_C_cam @ R_odom_cam.T, p_odom_cam)
-    h = float(p_odom_cam[2])
-    if h < p.min_height_m:
-        return CorridorPose.unseen(lines.R_cam_world, lines.R_base_cam)
     n_C, rays_C = lines.normals @ R_C_cam.T, lines.rays @ R_C_cam.T
+    h = float(p_odom_cam[2])
     along_planes = np.flatnonzero(lines.labels == axis)
     across_planes = np.flatnonzero(lines.labels == 1 - axis)
     args = (n_C, junctions.rays_by_plane(rays_C, lines.point_plane))

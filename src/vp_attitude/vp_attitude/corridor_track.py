@@ -22,7 +22,6 @@ class CorridorParams:
     side_gate_m: float          # a side junction's pick agrees with the track within this, metres
     end_gate_ratio: float       # an end-wall pick agrees with the track within this share of its distance
     end_margin_m: float         # a side junction ending this far before the end wall leaves an opening
-    min_height_m: float         # no corridor pose with the camera lower than this (the take-off)
 
 
 @dataclass
