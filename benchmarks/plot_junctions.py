@@ -1,5 +1,5 @@
 """A fisheye frame of eval_corridor's track with the corridor pose's side lines drawn on it: the
-junction picked per side (green), markings dropped (red), the other long floor lines (yellow).
+junction picked per side (green), the lines the floor texture calls markings (red), the other long floor lines (yellow).
 
     source scripts/env.sh
     python benchmarks/plot_junctions.py benchmarks/scenes/furnished_factory_lanes.yaml 5 docs/furnished_junctions.png
