@@ -102,7 +102,15 @@ def test_a_hung_renderer_times_out_is_killed_and_listed_and_its_povray_sleeps(tm
             assert time.monotonic() < deadline and proc.poll() is None, "POV-Ray never rendered"
             time.sleep(0.05)
         os.kill(pid, signal.SIGSTOP)  # most likely in the middle of a frame
-        time.sleep(1.5)  # POV-Ray ends the frame it renders, then waits for the next pose
+        settle = time.monotonic() + 10.0  # POV-Ray ends the frame it renders (on a loaded machine, > 1.5 s)
+        before = _cpu_s(povray)
+        while True:
+            time.sleep(0.5)
+            now = _cpu_s(povray)
+            if now - before <= 0.05:
+                break
+            assert time.monotonic() < settle, "POV-Ray never stopped rendering"
+            before = now
         before = _cpu_s(povray)
         time.sleep(2.0)
         assert _cpu_s(povray) - before < 0.2, "POV-Ray spins while its renderer is stopped"
