@@ -41,11 +41,18 @@ def wait_for_supervisor(tmp: Path, flight: str, timeout: float = 120) -> int:
     raise AssertionError(f"flight {flight} never started its simulator")
 
 
+def _environ(pid: int) -> list[bytes]:
+    """A process's environment; empty once it has exited (between the listing and the read)."""
+    try:
+        return Path(f"/proc/{pid}/environ").read_bytes().split(b"\0")
+    except OSError:
+        return []
+
+
 def _supervisor(tmp: Path, flight: str) -> int:
     folders = list(tmp.glob(f"campaign-{flight}-*"))
     assert len(folders) == 1, folders
-    pids = [p for p in flight_pids(folders[0])
-            if f"TMPDIR={folders[0]}".encode() in Path(f"/proc/{p}/environ").read_bytes().split(b"\0")]
+    pids = [p for p in flight_pids(folders[0]) if f"TMPDIR={folders[0]}".encode() in _environ(p)]
     assert len(pids) == 1, pids
     return pids[0]
 
