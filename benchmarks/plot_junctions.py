@@ -1,5 +1,7 @@
-"""A fisheye frame of eval_corridor's track with the corridor pose's side lines drawn on it: the
-junction picked per side (green), the lines the floor texture calls markings (red), the other long floor lines (yellow).
+"""A fisheye frame of eval_corridor's track with the corridor pose's side lines drawn on it, after
+the vision core has run on the track's frames up to it: the junction picked per side (green), the
+lines the frames so far call markings (red: floor joints continuing beyond them), the other long
+floor lines (yellow).
 
     source scripts/env.sh
     python benchmarks/plot_junctions.py benchmarks/scenes/furnished_factory_lanes.yaml 5 docs/furnished_junctions.png
@@ -21,8 +23,8 @@ import eval_corridor as ec  # noqa: E402
 from corridor_world.scene import load_scene  # noqa: E402
 from fisheye_camera.mount import R_BASE_CAM, p_world_cam  # noqa: E402
 from fisheye_render.camera_sim import CameraSettings, SimulatedCamera  # noqa: E402
-from vp_attitude import corridor, junctions  # noqa: E402
-from vp_attitude.corridor_track import SKIRTING_M  # noqa: E402
+from vp_attitude import corridor  # noqa: E402
+from vp_attitude.corridor_track import MARKING_LLR  # noqa: E402
 from vp_attitude.estimator import estimate_attitude, frame_rng  # noqa: E402
 from vp_attitude.params import VpParams  # noqa: E402
 from vp_attitude.uncertainty import isotropic  # noqa: E402
@@ -48,31 +50,29 @@ def main() -> None:
     scene = load_scene(args.scene)
     camera = SimulatedCamera(CameraSettings())
     poses = ec.track(scene, 1.0, np.random.default_rng([0, 7]))
-    image = ec.rendered(scene, args.scene, poses, camera, args.cache)[args.frame]
-    R_wb, p_wb, _ = poses[args.frame]
-    R_cw = (R_wb @ R_BASE_CAM).T
-    gray = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
-    result = estimate_attitude(gray, camera.model, R_cw, VpParams.load(), frame_rng(0, args.frame), isotropic(0.5))
-    params = corridor.CorridorParams(**ec.corridor_defaults())
-    h = float(p_world_cam(R_wb, p_wb)[2])
-    R_C_cam, axis, _ = corridor.corridor_frame(result.R_cam_world)
-    rays_C = camera.model.lift(result.edge_pixels) @ R_C_cam.T
-    grouped = junctions.rays_by_plane(rays_C, result.edge_plane)
-    cands = junctions.candidates(result.plane_normals @ R_C_cam.T, grouped, np.flatnonzero(result.plane_labels == axis),
-                                 0, True, h, params)
-    texture = junctions.floor_texture(rays_C, result.edge_plane, result.plane_labels, axis, h,
-                                      math.sin(math.radians(params.min_depression_deg)))
+    images = ec.rendered(scene, args.scene, poses, camera, args.cache)[:args.frame + 1]
+    vp = VpParams.load()
+    tracker = corridor.CorridorTracker(corridor.CorridorParams(**ec.corridor_defaults()))
+    for k, ((R_wb, p_wb, _), image) in enumerate(zip(poses, images)):
+        R_cw = (R_wb @ R_BASE_CAM).T
+        gray = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
+        result = estimate_attitude(gray, camera.model, R_cw, vp, frame_rng(vp.seed, k * 1_000_000_000), isotropic(0.5))
+        if not result.accepted:
+            continue
+        lines = corridor.FrameLines(result.plane_normals, result.plane_labels, camera.model.lift(result.edge_pixels),
+                                    result.edge_plane, result.R_cam_world, math.radians(result.pixel_deg))
+        cam = p_world_cam(R_wb, p_wb)
+        corridor.corridor_pose(lines, cam, R_cw.T, 1e-4, tracker)
+    h = float(cam[2])
+    R_C_cam, _, _ = corridor.corridor_frame(result.R_cam_world)
     out = image.copy() if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
-    for side in (1.0, -1.0):
-        own = junctions.physical_lines([c for c in cands if c.position * side > 0.0 and c.lo <= params.near_m
-                                        and c.hi >= -params.near_m], 0.5 * params.side_gate_m)
-        pick = junctions.side_junction(cands, side, params, texture, junctions.MIN_TEXTURE,
-                                       (SKIRTING_M, h, 1.0 / camera.model.f, False)).line
-        for c in own:
-            kind = junctions.verdict(c.position, texture, junctions.MIN_TEXTURE).kind
-            picked = pick is not None and abs(c.position - pick.position) < 1e-9
-            colour = COLOURS["junction"] if picked else COLOURS["marking" if kind == "marking" else "other"]
-            draw_line(out, camera.model, R_C_cam, c.position, h, colour)
+    for side, seen in tracker.markings.lines.items():
+        for y, llr, unseen in seen:
+            if unseen == 0:
+                draw_line(out, camera.model, R_C_cam, y, h, COLOURS["marking" if llr > MARKING_LLR else "other"])
+        pick = tracker.tracks.get(f"floor{side:+.0f}")
+        if pick is not None and pick.value is not None:
+            draw_line(out, camera.model, R_C_cam, pick.value, h, COLOURS["junction"])
     cv2.imwrite(str(args.out), out)
     print(f"{args.out}: {scene.name} frame {args.frame}")
 

@@ -162,6 +162,17 @@ def test_corridor_frame_follows_the_axis_faced(yaw: float, axis: int, sign: floa
     assert forward_C[0] == pytest.approx(math.cos(yaw - math.atan2(*(np.eye(3)[axis][[1, 0]] * sign))), abs=1e-9)
 
 
+def test_a_marking_parallel_to_the_wall_is_not_its_junction() -> None:
+    """A painted stripe inside the left wall, the floor joints running on across it: once the
+    frames have called it a marking (the evidence of two frames), the offset and the width come
+    from the walls."""
+    poses = fly(np.arange(24.0, 35.0, 0.8), y=0.15, marking=True)
+    for pose, cam in poses[3:]:
+        assert pose.lateral_source == "floor_pair"
+        assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
+        assert pose.width_m == pytest.approx(W, abs=0.05)
+
+
 def test_a_cabinet_hiding_the_junction_for_10_m_leaves_the_offset_right() -> None:
     """A cabinet 0.45 m deep along the left wall from x = 26 to 36: its foot is a floor line with
     floor inside only, like a junction; the tracked width and the right wall place the centre line."""

@@ -107,7 +107,13 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
                                       math.sin(math.radians(p.min_depression_deg)))
     skirting = (tracker.skirting_m, h, lines.pixel_rad, tracker.skirting_measured)
     min_texture = max(1, round(junctions.MIN_TEXTURE * min(1.0, 1.0 / (lines.pixel_rad * REFERENCE_F))))
-    picks = {s: junctions.side_junction(floor_sides, s, p, texture, min_texture, skirting) for s in (1.0, -1.0)}
+    x_corner = tracker.turned_at() + 0.5 * (tracker.width or DEFAULT_SPAN_M)
+    picks = {}
+    for s in (1.0, -1.0):
+        own = junctions.side_lines(floor_sides, s, p)
+        verdicts = [junctions.verdict(c, texture, n_C, min_texture, lines.pixel_rad, x_corner) for c in own]
+        marked = tracker.markings.observe(s, [c.position for c in own], verdicts)
+        picks[s] = junctions.side_junction(own, [v.kind for v in verdicts], marked, texture, min_texture, skirting)
     sides = {s: pick.line for s, pick in picks.items()}
     seen = {s: c for s, c in sides.items()
             if c is not None and tracker.track(f"floor{s:+.0f}", 1, c.position, p.side_gate_m)}
@@ -187,10 +193,10 @@ def _offset(seen: dict, solid: bool, h: float, h_var: float, tracker: CorridorTr
             return math.nan, UNSEEN, "none"
     W, W_var = tracker.width, tracker.width_var
     for s, name in ((1.0, "floor_left"), (-1.0, "floor_right")):
-        if s in seen and W is not None and tracker.at_wall(s, seen[s].position):
+        if s in seen and W is not None and tracker.walls_placed() and tracker.at_wall(s, seen[s].position):
             c = seen[s]
             return s * 0.5 * W - c.position, c.variance + 0.25 * W_var + (c.position / h) ** 2 * h_var, name
-    cl, cr = (junctions.innermost(ceiling, s, tracker.params) for s in (1.0, -1.0))
+    cl, cr = (next(iter(junctions.side_lines(ceiling, s, tracker.params)), None) for s in (1.0, -1.0))
     if cl is not None and cr is not None and W is not None:
         ratio = (cl.position + cr.position) / (2.0 * (cl.position - cr.position))
         var = W * W * (cl.variance + cr.variance) / (cl.position - cr.position) ** 2 + ratio * ratio * W_var

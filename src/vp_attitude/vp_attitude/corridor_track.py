@@ -3,6 +3,7 @@ when they persist at one place, carried by the odometry's displacement, and the 
 width measured so far. Pure NumPy, no ROS."""
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -53,6 +54,43 @@ class LineTrack:
 
 
 @dataclass
+class MarkingEvidence:
+    """Per side, the long floor lines seen so far, carried by the odometry's displacement, each
+    with the log-likelihood ratio that it is a marking rather than a wall's junction. The cue
+    (junctions.verdict: floor joints continuing beyond the line) fires in a frame for P_MARKING of
+    a marking's frames and P_WALL of a wall's (measured on the furnished and stress scenes): one
+    frame decides nothing, a marking is told over frames."""
+
+    lines: dict = field(default_factory=lambda: {1.0: [], -1.0: []})
+
+    def move(self, dy: float) -> None:
+        """The camera moved by dy to the left: the lines moved by -dy relative to it."""
+        for side in self.lines.values():
+            for line in side:
+                line[0] -= dy
+                line[2] += 1
+            side[:] = [line for line in side if line[2] <= MARKING_MEMORY_FRAMES]
+
+    def observe(self, side: float, positions: list[float], verdicts: list) -> list[bool]:
+        """Add one frame's verdicts of the side's lines; whether each is a marking (MARKING_LLR)."""
+        known, out = self.lines[side], []
+        free = list(known)
+        for y, v in zip(positions, verdicts):
+            line = min(free, key=lambda e: abs(e[0] - y), default=None)
+            if line is None or abs(line[0] - y) > MARKING_ASSOCIATE_M:
+                line = [y, 0.0, 0]
+                known.append(line)
+            else:
+                free.remove(line)
+            line[0], line[2] = y, 0
+            if v.joints:
+                step = math.log(P_MARKING / P_WALL) if v.kind == "marking" else math.log((1 - P_MARKING) / (1 - P_WALL))
+                line[1] = min(MAX_LLR, max(-MAX_LLR, line[1] + step))
+            out.append(line[1] > MARKING_LLR)
+        return out
+
+
+@dataclass
 class CorridorTracker:
     """Frame-to-frame consistency of the junction lines, and the tracked corridor width."""
 
@@ -65,6 +103,8 @@ class CorridorTracker:
     skirtings: list = field(default_factory=list)
     wider: list = field(default_factory=list)
     settle_count: int = 0
+    markings: MarkingEvidence = field(default_factory=MarkingEvidence)
+    travelled: float = math.inf
 
     @property
     def skirting_m(self) -> float:
@@ -86,12 +126,20 @@ class CorridorTracker:
         axis (the turn) starts new tracks: the end wall and the side lines are new lines."""
         p = np.asarray(p_odom_cam, float)
         if key != self.key:
-            self.tracks, self.key, self.settle_count = {}, key, 0
+            self.travelled = 0.0 if self.key is not None else math.inf
+            self.tracks, self.key, self.settle_count, self.markings = {}, key, 0, MarkingEvidence()
         elif self.last_position is not None:
             delta = R_C_odom @ (p - self.last_position)
             for t in self.tracks.values():
                 t.move(delta)
+            self.markings.move(float(delta[1]))
+            self.travelled += float(delta[0])
         self.last_position = p
+
+    def turned_at(self) -> float:
+        """Where the vehicle turned into this corridor (its axis first faced), x relative to the
+        camera; -inf in the first corridor."""
+        return -self.travelled
 
     def track(self, name: str, axis: int, pick: float, gate: float) -> bool:
         """Whether this frame's pick for the line `name` agrees with the previous frames."""
@@ -101,6 +149,10 @@ class CorridorTracker:
         """Whether a junction pick of `side` lies at that side's tracked wall (True before any)."""
         wall = self.tracks.get(f"wall{side:+.0f}")
         return wall is None or wall.value is None or abs(position - wall.value) <= self.params.side_gate_m
+
+    def walls_placed(self) -> bool:
+        """Whether this corridor's walls were placed (`place_walls`) since its first frame."""
+        return "wall+1" in self.tracks
 
     def place_walls(self, lateral: float) -> None:
         """Both walls relative to the camera from a lateral offset and the tracked width."""
@@ -141,6 +193,25 @@ class CorridorTracker:
         self.width += w * (width - self.width)
         self.width_var = max(self.width_var * var / (self.width_var + var), w * w * var)
 
+
+P_MARKING = 0.5
+"""Share of a marking's frames in which floor joints are seen continuing beyond it."""
+
+P_WALL = 0.1
+"""Share of a wall junction's frames in which they seem to (a joint's great circle crossing a
+line on the wall, furniture's edges beyond it)."""
+
+MARKING_LLR = 2.0
+"""A line whose marking log-likelihood ratio exceeds this is a marking."""
+
+MAX_LLR = 6.0
+"""The ratio is held within +-MAX_LLR, so that the evidence of old frames can be outweighed."""
+
+MARKING_ASSOCIATE_M = 0.04
+"""A line within this of a known line, carried by the odometry, is that line, metres."""
+
+MARKING_MEMORY_FRAMES = 10
+"""A line not seen for this many frames is forgotten."""
 
 SETTLE_FRAMES = 2
 """Consecutive consistent lateral offsets before a corridor's offset is believed."""

@@ -29,12 +29,16 @@ floor tiles are 0.5 m: a band crosses a tile joint wherever it runs)."""
 BAND_ALONG_M = 3.0
 """The bands run along the line within this distance of the camera, metres."""
 
-MARKING_SHARE = 0.2
-"""A line with at least this share of its inner band's floor texture beyond it is a marking."""
-
 MIN_TEXTURE = 12
 """Edge pixels a band needs to count as floor texture, at the reference focal length (params.py
 REFERENCE_F; in proportion to f below it: an edge's pixels)."""
+
+MIN_CONTINUED = 8
+"""Pixels beyond a line on the floor joints seen inside it that make the line a marking, at the
+reference focal length (scaled as MIN_TEXTURE)."""
+
+CONTINUED_PX = 1.3
+"""A pixel lies on a floor joint's great circle within this many pixels' angle."""
 
 SKIRTING_TOLERANCE = 0.015
 """Once the skirting's height is measured, its top edge lies within this share of h / (h - s)."""
@@ -48,52 +52,80 @@ top edge (skirting heights 0.05-0.2 m at flight heights)."""
 
 
 @dataclass(frozen=True)
+class FloorTexture:
+    """Edge pixels below the horizon within BAND_ALONG_M of the camera along the corridor, on no
+    line along it and on no vertical line, sorted by their floor-plane y (C): the floor's texture
+    if they lie on the floor. `joint`: on a line across the corridor (a floor joint, if on the floor)."""
+
+    y: np.ndarray
+    x: np.ndarray
+    rays: np.ndarray
+    plane: np.ndarray
+    joint: np.ndarray
+
+
+@dataclass(frozen=True)
 class Verdict:
-    """What the floor texture says of one line: 'junction', 'marking' or 'unknown'."""
+    """What the floor says of one line: 'marking' (floor joints continue beyond it), 'junction'
+    (floor texture inside it only) or 'unknown'; `joints`: whether any floor joint was seen inside it."""
 
     kind: str
-    inner: int      # floor-texture pixels in the inner band
-    outer: int      # and in the outer band
+    joints: bool
 
 
 def floor_texture(rays_C: np.ndarray, point_plane: np.ndarray, labels: np.ndarray, along_label: int,
-                  h: float, min_depression: float) -> np.ndarray:
-    """Sorted floor-plane y (C) of the edge pixels that may be floor texture within BAND_ALONG_M of
-    the camera along the corridor: below the horizon, on no line along it and on no vertical line."""
+                  h: float, min_depression: float) -> FloorTexture:
+    """The frame's `FloorTexture` (C rays, the camera at height h)."""
     plane_label = np.where(point_plane >= 0, labels[np.maximum(point_plane, 0)], -1)
     keep = (rays_C[:, 2] < -min_depression) & (plane_label != along_label) & (plane_label != 2)
     r = rays_C[keep]
     scale = h / -r[:, 2]
-    near = np.abs(r[:, 0] * scale) <= BAND_ALONG_M
-    return np.sort(r[near, 1] * scale[near])
+    near = np.flatnonzero(np.abs(r[:, 0] * scale) <= BAND_ALONG_M)
+    order = near[np.argsort(r[near, 1] * scale[near], kind="stable")]
+    return FloorTexture(r[order, 1] * scale[order], r[order, 0] * scale[order], r[order], point_plane[keep][order],
+                        plane_label[keep][order] == 1 - along_label)
 
 
-def band_count(texture_y: np.ndarray, side: float, near: float, far: float) -> int:
-    """Floor-texture pixels (`floor_texture`) of one side between |y| = near and far."""
+def band(texture: FloorTexture, side: float, near: float, far: float) -> slice:
+    """The texture pixels of one side between |y| = near and far."""
     lo, hi = (near, far) if side > 0.0 else (-far, -near)
-    return int(np.searchsorted(texture_y, hi, "right") - np.searchsorted(texture_y, lo, "left"))
+    return slice(int(np.searchsorted(texture.y, lo, "left")), int(np.searchsorted(texture.y, hi, "right")))
 
 
-def verdict(position: float, texture_y: np.ndarray, min_texture: int) -> Verdict:
-    """Floor texture on both sides of the side line at y = `position`, within BAND_ALONG_M of the
-    camera along it (a wall stands on its junction everywhere; `min_texture`: see MIN_TEXTURE)."""
-    side, a = (1.0 if position > 0.0 else -1.0), abs(position)
-    inner = band_count(texture_y, side, a - BAND_M[1], a - BAND_M[0])
-    outer = band_count(texture_y, side, a + BAND_M[0], a + BAND_M[1])
-    if outer >= min_texture and outer >= MARKING_SHARE * inner:
-        return Verdict("marking", inner, outer)
-    if inner >= min_texture:
-        return Verdict("junction", inner, outer)
-    return Verdict("unknown", inner, outer)
+def band_count(texture: FloorTexture, side: float, near: float, far: float) -> int:
+    """Floor-texture pixels of one side between |y| = near and far."""
+    b = band(texture, side, near, far)
+    return b.stop - b.start
 
 
-def is_top_edge(position: float, foot: float, texture_y: np.ndarray, min_texture: int) -> bool:
+def verdict(line: Candidate, texture: FloorTexture, normals_C: np.ndarray, min_texture: int, pixel: float,
+            x_min: float) -> Verdict:
+    """A painted line, a stripe's edge or a rug's border lies on the floor: the floor joints run
+    on across it, and their great circles (the joints seen inside the side line) carry
+    MIN_CONTINUED pixels (`min_texture` scales it) beyond it. A wall stands on its junction: a
+    joint's great circle runs on up the wall's bare face, and the floor texture is inside only.
+    Only pixels beyond it ahead of x_min count: behind the corner of the turn into this corridor,
+    the crossing corridor's floor lies beyond a wall's line."""
+    side, a = (1.0 if line.position > 0.0 else -1.0), abs(line.position)
+    inner = band(texture, side, a - BAND_M[1], a - BAND_M[0])
+    planes = np.unique(texture.plane[inner][texture.joint[inner]])
+    outer = band(texture, side, a + BAND_M[0], a + BAND_M[1])
+    beyond = texture.rays[outer][texture.x[outer] >= x_min]
+    continued = 0
+    if len(planes) and len(beyond):
+        continued = int(np.sum(np.abs(beyond @ normals_C[planes].T).min(axis=1) < math.sin(CONTINUED_PX * pixel)))
+    if continued >= min_texture * MIN_CONTINUED / MIN_TEXTURE:
+        return Verdict("marking", True)
+    return Verdict("junction" if inner.stop - inner.start >= min_texture else "unknown", len(planes) > 0)
+
+
+def is_top_edge(position: float, foot: float, texture: FloorTexture, min_texture: int) -> bool:
     """Whether a lone line at `position` is the skirting's top edge of a foot at `foot` that was
     not seen (a pale skirting on a pale floor): the band between them is the skirting's face, with
     under SKIRTING_FACE_SHARE of the floor texture of a band as wide inside the foot."""
     side, a, b = (1.0 if position > 0.0 else -1.0), abs(position), abs(foot)
-    inside = band_count(texture_y, side, 2.0 * b - a, b)
-    return inside >= min_texture and band_count(texture_y, side, b, a) < SKIRTING_FACE_SHARE * inside
+    inside = band_count(texture, side, 2.0 * b - a, b)
+    return inside >= min_texture and band_count(texture, side, b, a) < SKIRTING_FACE_SHARE * inside
 
 
 def is_skirting_of(top: float, junction: float) -> bool:
@@ -164,59 +196,51 @@ def physical_lines(cands: list[Candidate], tol: float) -> list[Candidate]:
     return out
 
 
-def innermost(cands: list[Candidate], side: float, p: CorridorParams) -> Candidate | None:
-    """The innermost long line of one side coming near the camera."""
-    own = physical_lines([c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m and c.hi >= -p.near_m],
-                 0.5 * p.side_gate_m)
-    return own[0] if own else None
+def side_lines(cands: list[Candidate], side: float, p: CorridorParams) -> list[Candidate]:
+    """The physical long lines of one side coming near the camera, innermost first."""
+    return physical_lines([c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m and c.hi >= -p.near_m],
+                          0.5 * p.side_gate_m)
 
 
 @dataclass(frozen=True)
 class SidePick:
-    """One side's junction pick (`solid`: floor inside it and none beyond), the markings passed
-    over, and the skirting's height if its top edge was seen too."""
+    """One side's junction pick (`solid`: floor texture inside it, and floor joints continuing
+    beyond it in no frame), and the skirting's height if its top edge was seen too."""
 
     line: Candidate | None
     solid: bool
-    markings: int
     skirting_m: float | None
 
 
-def side_junction(cands: list[Candidate], side: float, p: CorridorParams, texture: np.ndarray, min_texture: int,
-                  skirting: tuple[float, float, float, bool]) -> SidePick:
-    """The side's floor junction. Of the long lines coming near the camera, a wall is told by its
-    skirting first, once the skirting's height is measured: the innermost line with the skirting's
-    top edge beside it (`skirting`: its height s, whether measured, the camera's height h and the
-    pixel's angle); else the innermost (a skirting's or a dado's top edge lies outside it once
-    assumed on the floor), solid if it has floor inside and none beyond, on which the skirting is
-    measured. Lines with floor texture beyond them (`verdict`: markings) are counted, not dropped:
-    a wall's foot with texture on the wall above it (sun stripes, blinds' shadows) reads as one,
-    and dropping it took the next line out, far beyond the wall, into three stress flights' width.
-    Where the skirting spans fewer than RESOLVED_PX pixels its foot and top merge into the top
-    edge, which is placed back at its foot; so is a lone line with the skirting's face inside it
-    (`is_top_edge`: a pale foot not seen)."""
-    own = physical_lines([c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m
-                          and c.hi >= -p.near_m], 0.5 * p.side_gate_m)
+def side_junction(own: list[Candidate], kinds: list[str], marked: list[bool], texture: FloorTexture,
+                  min_texture: int, skirting: tuple[float, float, float, bool]) -> SidePick:
+    """The side's floor junction among its lines `own` (`side_lines`), their verdicts `kinds` and
+    whether the frames so far call each a marking (`marked`, corridor_track.MarkingEvidence):
+    markings dropped, a wall is told by its skirting first, once the skirting's height is
+    measured: the innermost line with the skirting's top edge beside it (`skirting`: its height s,
+    whether measured, the camera's height h and the pixel's angle); else the innermost (a
+    skirting's or a dado's top edge lies outside it once assumed on the floor), on which the
+    skirting is measured if it is solid. Where the skirting spans fewer than RESOLVED_PX pixels
+    its foot and top merge into the top edge, which is placed back at its foot; so is a lone line
+    with the skirting's face inside it (`is_top_edge`: a pale foot not seen)."""
     s, h, pixel, measured = skirting
-    kinds = [verdict(c.position, texture, min_texture).kind for c in own]
-    kept = list(zip(own, kinds))
-    markings = kinds.count("marking")
+    kept = [(c, k) for c, k, m in zip(own, kinds, marked) if not m]
     window = h / (h - s) * (1.0 - SKIRTING_TOLERANCE), h / (h - s) * (1.0 + SKIRTING_TOLERANCE)
     for c, _ in kept if measured else ():
         top = next((t for t in own if window[0] < t.position / c.position < window[1]), None)
         if top is not None:
-            return SidePick(c, True, markings, h * (1.0 - c.position / top.position))
+            return SidePick(c, True, h * (1.0 - c.position / top.position))
     if not kept:
-        return SidePick(None, False, markings, None)
+        return SidePick(None, False, None)
     line, solid = kept[0][0], kept[0][1] == "junction"
     top = next((t for t, _ in kept if solid and is_skirting_of(t.position, line.position)), None)
     if top is not None:
-        return SidePick(line, True, markings, h * (1.0 - line.position / top.position))
+        return SidePick(line, True, h * (1.0 - line.position / top.position))
     foot = line.position * (h - s) / h
     if _skirting_px(s, h, line.position, pixel) < RESOLVED_PX or (
             measured and is_top_edge(line.position, foot, texture, min_texture)):
         line = Candidate(foot, line.variance, line.lo, line.hi, line.support)
-    return SidePick(line, bool(solid), markings, None)
+    return SidePick(line, solid, None)
 
 
 def _skirting_px(s: float, h: float, distance: float, pixel: float) -> float:
