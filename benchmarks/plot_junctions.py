@@ -67,9 +67,10 @@ def main() -> None:
     R_C_cam, _, _ = corridor.corridor_frame(result.R_cam_world)
     out = image.copy() if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
     for side, seen in tracker.markings.lines.items():
-        for y, llr, unseen in seen:
-            if unseen == 0:
-                draw_line(out, camera.model, R_C_cam, y, h, COLOURS["marking" if llr > MARKING_LLR else "other"])
+        for line in seen:
+            if line.unseen == 0:
+                colour = COLOURS["marking" if line.llr > MARKING_LLR else "other"]
+                draw_line(out, camera.model, R_C_cam, line.position, h, colour)
         pick = tracker.tracks.get(f"floor{side:+.0f}")
         if pick is not None and pick.value is not None:
             draw_line(out, camera.model, R_C_cam, pick.value, h, COLOURS["junction"])

@@ -18,6 +18,8 @@ from vp_attitude.corridor import (
     corridor_frame,
     corridor_pose,
 )
+from vp_attitude.corridor_track import MarkingEvidence
+from vp_attitude.junctions import Verdict
 
 W, END, OPEN = 2.4, 40.0, 37.6      # corridor width, end wall, near edge of the left opening (world x)
 SKIRT_IN, SKIRT_UP = 0.015, 0.10    # a skirting board's top edge: 1.5 cm out of the wall, 10 cm up
@@ -184,3 +186,16 @@ def test_a_cabinet_hiding_the_junction_for_10_m_leaves_the_offset_right() -> Non
         assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
     assert {pose.lateral_source for pose, _ in hidden} == {"floor_right"}
     assert poses[-1][0].width_m == pytest.approx(W, abs=0.05)
+
+
+def test_a_marking_is_told_over_frames_and_a_wall_outweighs_a_stray_cue() -> None:
+    """The continuation cue on a line in one frame decides nothing; on two it is a marking. A
+    wall that shows the cue once among frames without it is never one."""
+    marking, plain = Verdict("marking", True), Verdict("junction", True)
+    evidence = MarkingEvidence()
+    assert evidence.observe(1.0, [0.9, 1.2], [marking, plain]) == [False, False]
+    evidence.move(0.02)
+    assert evidence.observe(1.0, [0.88, 1.18], [marking, plain]) == [True, False]
+    wall = MarkingEvidence()
+    verdicts = [plain, plain, marking, plain, plain, plain, marking, plain]
+    assert not any(wall.observe(-1.0, [-1.3], [v])[0] for v in verdicts)

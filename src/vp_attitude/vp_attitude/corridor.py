@@ -112,13 +112,12 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     for s in (1.0, -1.0):
         own = junctions.side_lines(floor_sides, s, p)
         verdicts = [junctions.verdict(c, texture, n_C, min_texture, lines.pixel_rad, x_corner) for c in own]
-        marked = tracker.markings.observe(s, [c.position for c in own], verdicts)
-        picks[s] = junctions.side_junction(own, [v.kind for v in verdicts], marked, texture, min_texture, skirting)
+        evidence = tracker.markings.observe(s, [c.position for c in own], verdicts)
+        picks[s] = junctions.side_junction(own, [v.kind for v in verdicts], evidence, texture, min_texture, skirting)
     sides = {s: pick.line for s, pick in picks.items()}
     seen = {s: c for s, c in sides.items()
             if c is not None and tracker.track(f"floor{s:+.0f}", 1, c.position, p.side_gate_m)}
-    solid = all(picks[s].solid for s in seen)
-    lateral = _lateral(seen, solid, h, height_var, tracker,
+    lateral = _lateral(seen, picks, h, height_var, tracker,
                        junctions.candidates(*args, along_planes, 0, False, 1.0, p))
     left, right = _span(seen, tracker, lateral[0])
     side_end = max((c.hi for c in sides.values() if c is not None), default=None)
@@ -138,12 +137,12 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
         lateral_source=lateral[2])
 
 
-def _lateral(seen: dict, solid: bool, h: float, h_var: float, tracker: CorridorTracker,
+def _lateral(seen: dict, picks: dict, h: float, h_var: float, tracker: CorridorTracker,
              ceiling: list[Candidate]) -> tuple[float, float, str]:
     """Offset from the centre line (+ left) and its variance (see `_offset`); unseen if it
     would put the camera outside the corridor, and in a corridor's first frames until it has
     been consistent over SETTLE_FRAMES of them (after the turn, the carried estimate holds)."""
-    offset = _offset(seen, solid, h, h_var, tracker, ceiling)
+    offset = _offset(seen, picks, h, h_var, tracker, ceiling)
     if tracker.width is not None and abs(offset[0]) > 0.5 * tracker.width:
         return math.nan, UNSEEN, "none"
     if math.isfinite(offset[0]):
@@ -166,21 +165,25 @@ WIDTH_TOLERANCE = 0.1
 not the corridor's walls (a line of the crossing corridor, a doorway's edge)."""
 
 
-def _offset(seen: dict, solid: bool, h: float, h_var: float, tracker: CorridorTracker,
+def _offset(seen: dict, picks: dict, h: float, h_var: float, tracker: CorridorTracker,
             ceiling: list[Candidate]) -> tuple[float, float, str]:
     """Both floor junctions (and the width measured), else one and the tracked width, else the
     two ceiling junctions (ratios in units of ceiling - h) and the tracked width, else unseen.
 
     The width is one number per corridor: a pair of another width has furniture on one side (its
     foot is a floor line a wall seems to stand on) or a line that is not the wall, and only the
-    side still at its tracked wall counts. A pair of solid junctions (`solid`: floor inside them
-    and none beyond) up to WIDER_MAX times wider, persisting for WIDER_FRAMES frames, is the walls
-    behind furniture that was seen first: the width restarts from it."""
+    side still at its tracked wall counts. A pair of solid junctions (`picks`: each side's
+    SidePick) up to WIDER_MAX times wider, persisting for WIDER_FRAMES frames, is the walls behind
+    furniture that was seen first: the width restarts from it. One junction alone counts once a
+    pair has placed the corridor's walls, or once it is a wall by itself: no marking over its
+    frames, and its skirting's top edge beside it (furniture has none). After the turn a lane line
+    or a bench's foot with the carried width would place the centre line off."""
     W = tracker.width
     if 1.0 in seen and -1.0 in seen:
         yl, yr = seen[1.0], seen[-1.0]
         width = yl.position - yr.position
         wider = W is not None and (1.0 + WIDTH_TOLERANCE) * W < width <= WIDER_MAX * W
+        solid = picks[1.0].solid and picks[-1.0].solid
         if wider and tracker.wider_pair(width if solid else None) >= WIDER_FRAMES:
             tracker.reset_width()
             W = None
@@ -193,7 +196,9 @@ def _offset(seen: dict, solid: bool, h: float, h_var: float, tracker: CorridorTr
             return math.nan, UNSEEN, "none"
     W, W_var = tracker.width, tracker.width_var
     for s, name in ((1.0, "floor_left"), (-1.0, "floor_right")):
-        if s in seen and W is not None and tracker.walls_placed() and tracker.at_wall(s, seen[s].position):
+        walled = picks[s].unmarked and picks[s].skirting_m is not None
+        placed = tracker.walls_placed() or walled
+        if s in seen and W is not None and placed and tracker.at_wall(s, seen[s].position):
             c = seen[s]
             return s * 0.5 * W - c.position, c.variance + 0.25 * W_var + (c.position / h) ** 2 * h_var, name
     cl, cr = (next(iter(junctions.side_lines(ceiling, s, tracker.params)), None) for s in (1.0, -1.0))

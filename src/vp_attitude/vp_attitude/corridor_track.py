@@ -54,12 +54,22 @@ class LineTrack:
 
 
 @dataclass
+class MarkedLine:
+    """A long floor line of one side: its position relative to the camera (y in C), the
+    log-likelihood ratio that it is a marking rather than a wall's junction, and the frames since
+    it was last seen."""
+
+    position: float
+    llr: float = 0.0
+    unseen: int = 0
+
+
+@dataclass
 class MarkingEvidence:
-    """Per side, the long floor lines seen so far, carried by the odometry's displacement, each
-    with the log-likelihood ratio that it is a marking rather than a wall's junction. The cue
-    (junctions.verdict: floor joints continuing beyond the line) fires in a frame for P_MARKING of
-    a marking's frames and P_WALL of a wall's (measured on the furnished and stress scenes): one
-    frame decides nothing, a marking is told over frames."""
+    """Per side, the long floor lines seen so far, carried by the odometry's displacement, with
+    their marking evidence. The cue (junctions.verdict: floor joints continuing beyond the line)
+    fires in a frame for P_MARKING of a marking's frames and P_WALL of a wall's (measured by
+    benchmarks/junction_cues.py): one frame decides nothing, a marking is told over frames."""
 
     lines: dict = field(default_factory=lambda: {1.0: [], -1.0: []})
 
@@ -67,26 +77,27 @@ class MarkingEvidence:
         """The camera moved by dy to the left: the lines moved by -dy relative to it."""
         for side in self.lines.values():
             for line in side:
-                line[0] -= dy
-                line[2] += 1
-            side[:] = [line for line in side if line[2] <= MARKING_MEMORY_FRAMES]
+                line.position -= dy
+                line.unseen += 1
+            side[:] = [line for line in side if line.unseen <= MARKING_MEMORY_FRAMES]
 
-    def observe(self, side: float, positions: list[float], verdicts: list) -> list[bool]:
-        """Add one frame's verdicts of the side's lines; whether each is a marking (MARKING_LLR)."""
+    def observe(self, side: float, positions: list[float], verdicts: list) -> list[float]:
+        """Add one frame's verdicts of the side's lines; the log-likelihood ratio of each: a marking
+        above MARKING_LLR, no marking below UNMARKED_LLR."""
         known, out = self.lines[side], []
         free = list(known)
         for y, v in zip(positions, verdicts):
-            line = min(free, key=lambda e: abs(e[0] - y), default=None)
-            if line is None or abs(line[0] - y) > MARKING_ASSOCIATE_M:
-                line = [y, 0.0, 0]
+            line = min(free, key=lambda e: abs(e.position - y), default=None)
+            if line is None or abs(line.position - y) > MARKING_ASSOCIATE_M:
+                line = MarkedLine(y)
                 known.append(line)
             else:
                 free.remove(line)
-            line[0], line[2] = y, 0
+            line.position, line.unseen = y, 0
             if v.joints:
-                step = math.log(P_MARKING / P_WALL) if v.kind == "marking" else math.log((1 - P_MARKING) / (1 - P_WALL))
-                line[1] = min(MAX_LLR, max(-MAX_LLR, line[1] + step))
-            out.append(line[1] > MARKING_LLR)
+                step = math.log(P_MARKING / P_WALL if v.kind == "marking" else (1 - P_MARKING) / (1 - P_WALL))
+                line.llr = min(MAX_LLR, max(-MAX_LLR, line.llr + step))
+            out.append(line.llr)
         return out
 
 
@@ -203,6 +214,10 @@ line on the wall, furniture's edges beyond it)."""
 
 MARKING_LLR = 2.0
 """A line whose marking log-likelihood ratio exceeds this is a marking."""
+
+UNMARKED_LLR = -1.5
+"""A line whose ratio is below this is no marking: its frames saw the floor joints inside it end
+on it (three frames with joints inside and none continuing)."""
 
 MAX_LLR = 6.0
 """The ratio is held within +-MAX_LLR, so that the evidence of old frames can be outweighed."""

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .corridor_track import CorridorParams
+from .corridor_track import MARKING_LLR, UNMARKED_LLR, CorridorParams
 
 BAND_M = (0.06, 0.4)
 """The bands beside a line, from this far to this far from it on the floor plane, metres (the
@@ -39,6 +39,9 @@ reference focal length (scaled as MIN_TEXTURE)."""
 
 CONTINUED_PX = 1.3
 """A pixel lies on a floor joint's great circle within this many pixels' angle."""
+
+STRIPE_M = 0.08
+"""A line this close inside a marking is the same stripe's other edge, metres."""
 
 SKIRTING_TOLERANCE = 0.015
 """Once the skirting's height is measured, its top edge lies within this share of h / (h - s)."""
@@ -204,19 +207,23 @@ def side_lines(cands: list[Candidate], side: float, p: CorridorParams) -> list[C
 
 @dataclass(frozen=True)
 class SidePick:
-    """One side's junction pick (`solid`: floor texture inside it, and floor joints continuing
-    beyond it in no frame), and the skirting's height if its top edge was seen too."""
+    """One side's junction pick (`solid`: floor texture inside it; `unmarked`: the frames so far
+    say it is no marking, MarkingEvidence), and the skirting's height if its top edge was seen
+    beside it (a wall's: furniture has none)."""
 
     line: Candidate | None
     solid: bool
+    unmarked: bool
     skirting_m: float | None
 
 
-def side_junction(own: list[Candidate], kinds: list[str], marked: list[bool], texture: FloorTexture,
+def side_junction(own: list[Candidate], kinds: list[str], evidence: list[float], texture: FloorTexture,
                   min_texture: int, skirting: tuple[float, float, float, bool]) -> SidePick:
     """The side's floor junction among its lines `own` (`side_lines`), their verdicts `kinds` and
-    whether the frames so far call each a marking (`marked`, corridor_track.MarkingEvidence):
-    markings dropped, a wall is told by its skirting first, once the skirting's height is
+    the frames' marking evidence of each (`evidence`: log-likelihood ratios, MarkingEvidence):
+    markings dropped (and a stripe's inner edge with its outer one: a stripe has floor joints
+    continuing beyond its outer edge only, where a narrow stripe leaves them room), a wall is told
+    by its skirting first, once the skirting's height is
     measured: the innermost line with the skirting's top edge beside it (`skirting`: its height s,
     whether measured, the camera's height h and the pixel's angle); else the innermost (a
     skirting's or a dado's top edge lies outside it once assumed on the floor), on which the
@@ -224,23 +231,25 @@ def side_junction(own: list[Candidate], kinds: list[str], marked: list[bool], te
     its foot and top merge into the top edge, which is placed back at its foot; so is a lone line
     with the skirting's face inside it (`is_top_edge`: a pale foot not seen)."""
     s, h, pixel, measured = skirting
-    kept = [(c, k) for c, k, m in zip(own, kinds, marked) if not m]
+    marked = [abs(c.position) for c, e in zip(own, evidence) if e > MARKING_LLR]
+    kept = [(c, k, e < UNMARKED_LLR) for c, k, e in zip(own, kinds, evidence)
+            if not any(0.0 <= m - abs(c.position) <= STRIPE_M for m in marked)]
     window = h / (h - s) * (1.0 - SKIRTING_TOLERANCE), h / (h - s) * (1.0 + SKIRTING_TOLERANCE)
-    for c, _ in kept if measured else ():
+    for c, _, unmarked in kept if measured else ():
         top = next((t for t in own if window[0] < t.position / c.position < window[1]), None)
         if top is not None:
-            return SidePick(c, True, h * (1.0 - c.position / top.position))
+            return SidePick(c, True, unmarked, h * (1.0 - c.position / top.position))
     if not kept:
-        return SidePick(None, False, None)
-    line, solid = kept[0][0], kept[0][1] == "junction"
-    top = next((t for t, _ in kept if solid and is_skirting_of(t.position, line.position)), None)
+        return SidePick(None, False, False, None)
+    line, solid, unmarked = kept[0][0], kept[0][1] == "junction", kept[0][2]
+    top = next((t for t, _, _ in kept if solid and is_skirting_of(t.position, line.position)), None)
     if top is not None:
-        return SidePick(line, True, h * (1.0 - line.position / top.position))
+        return SidePick(line, True, unmarked, h * (1.0 - line.position / top.position))
     foot = line.position * (h - s) / h
     if _skirting_px(s, h, line.position, pixel) < RESOLVED_PX or (
             measured and is_top_edge(line.position, foot, texture, min_texture)):
         line = Candidate(foot, line.variance, line.lo, line.hi, line.support)
-    return SidePick(line, solid, None)
+    return SidePick(line, solid, unmarked, None)
 
 
 def _skirting_px(s: float, h: float, distance: float, pixel: float) -> float:
