@@ -18,7 +18,7 @@ from vp_attitude.corridor import (
     corridor_frame,
     corridor_pose,
 )
-from vp_attitude.corridor_track import MarkingEvidence
+from vp_attitude.corridor_track import MARKING_LLR, UNMARKED_LLR, MarkingEvidence
 from vp_attitude.junctions import Verdict
 
 W, END, OPEN = 2.4, 40.0, 37.6      # corridor width, end wall, near edge of the left opening (world x)
@@ -189,13 +189,18 @@ def test_a_cabinet_hiding_the_junction_for_10_m_leaves_the_offset_right() -> Non
 
 
 def test_a_marking_is_told_over_frames_and_a_wall_outweighs_a_stray_cue() -> None:
-    """The continuation cue on a line in one frame decides nothing; on two it is a marking. A
-    wall that shows the cue once among frames without it is never one."""
+    """The continuation cue on a line in one frame decides nothing; on two it is a marking. A line
+    with floor joints inside and none continuing is no marking after three frames; a wall that
+    shows the cue now and then among frames without it is never called one."""
     marking, plain = Verdict("marking", True), Verdict("junction", True)
     evidence = MarkingEvidence()
-    assert evidence.observe(1.0, [0.9, 1.2], [marking, plain]) == [False, False]
+    first = evidence.observe(1.0, [0.9, 1.2], [marking, plain])
+    assert first[0] < MARKING_LLR and first[1] < 0.0
     evidence.move(0.02)
-    assert evidence.observe(1.0, [0.88, 1.18], [marking, plain]) == [True, False]
+    second = evidence.observe(1.0, [0.88, 1.18], [marking, plain])
+    assert second[0] > MARKING_LLR and UNMARKED_LLR < second[1] < 0.0
+    assert evidence.observe(1.0, [0.88, 1.18], [marking, plain])[1] < UNMARKED_LLR   # three frames: no marking
     wall = MarkingEvidence()
     verdicts = [plain, plain, marking, plain, plain, plain, marking, plain]
-    assert not any(wall.observe(-1.0, [-1.3], [v])[0] for v in verdicts)
+    ratios = [wall.observe(-1.0, [-1.3], [v])[0] for v in verdicts]
+    assert max(ratios) < MARKING_LLR and ratios[-1] < UNMARKED_LLR
