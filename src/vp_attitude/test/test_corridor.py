@@ -203,4 +203,4 @@ def test_a_marking_is_told_over_frames_and_a_wall_outweighs_a_stray_cue() -> Non
     wall = MarkingEvidence()
     verdicts = [plain, plain, marking, plain, plain, plain, marking, plain]
     ratios = [wall.observe(-1.0, [-1.3], [v])[0] for v in verdicts]
-    assert max(ratios) < MARKING_LLR and ratios[-1] < UNMARKED_LLR
+    assert max(ratios) < MARKING_LLR and ratios[-1] < 0.0
