@@ -29,7 +29,7 @@ import numpy as np
 from fisheye_camera.mount import R_BASE_CAM
 
 from . import junctions
-from .corridor_track import UNSEEN, CorridorParams, CorridorTracker
+from .corridor_track import UNMARKED_LLR, UNSEEN, CorridorParams, CorridorTracker
 from .junctions import Candidate
 from .params import REFERENCE_F
 
@@ -113,7 +113,10 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
         own = junctions.side_lines(floor_sides, s, p)
         verdicts = [junctions.verdict(c, texture, n_C, min_texture, lines.pixel_rad, x_corner) for c in own]
         evidence = tracker.markings.observe(s, [c.position for c in own], verdicts)
-        picks[s] = junctions.side_junction(own, [v.kind for v in verdicts], evidence, texture, min_texture, skirting)
+        marked = [e > tracker.marking_llr(s, c.position) for c, e in zip(own, evidence)]
+        unmarked = [e < UNMARKED_LLR for e in evidence]
+        picks[s] = junctions.side_junction(own, [v.kind for v in verdicts], marked, unmarked, texture, min_texture,
+                                           skirting)
     sides = {s: pick.line for s, pick in picks.items()}
     seen = {s: c for s, c in sides.items()
             if c is not None and tracker.track(f"floor{s:+.0f}", 1, c.position, p.side_gate_m)}
@@ -210,11 +213,15 @@ def _offset(seen: dict, picks: dict, h: float, h_var: float, tracker: CorridorTr
 
 
 def _span(seen: dict, tracker: CorridorTracker, lateral: float) -> tuple[float, float]:
-    """Left and right wall relative to the camera (y in C): seen, or from the tracked width."""
+    """Left and right wall relative to the camera (y in C): seen at its tracked wall, or from the
+    tracked width (a pick beyond the wall, a line on it, would ask the end wall to span it too)."""
     W = tracker.width if tracker.width is not None else DEFAULT_SPAN_M
     lat = lateral if math.isfinite(lateral) else 0.0
-    left = seen[1.0].position if 1.0 in seen else 0.5 * W - lat
-    right = seen[-1.0].position if -1.0 in seen else -0.5 * W - lat
+    left, right = 0.5 * W - lat, -0.5 * W - lat
+    if 1.0 in seen and tracker.at_wall(1.0, seen[1.0].position):
+        left = seen[1.0].position
+    if -1.0 in seen and tracker.at_wall(-1.0, seen[-1.0].position):
+        right = seen[-1.0].position
     return left, right
 
 

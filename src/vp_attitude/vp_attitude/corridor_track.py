@@ -161,6 +161,12 @@ class CorridorTracker:
         wall = self.tracks.get(f"wall{side:+.0f}")
         return wall is None or wall.value is None or abs(position - wall.value) <= self.params.side_gate_m
 
+    def marking_llr(self, side: float, position: float) -> float:
+        """The ratio above which a line of `side` at `position` is a marking: MARKING_LLR, and
+        AT_WALL_MARKING_LLR at the side's tracked wall (a wall under sun stripes shows the cue
+        now and then; dropped, the next line out, beyond the wall, would take the width)."""
+        return AT_WALL_MARKING_LLR if self.walls_placed() and self.at_wall(side, position) else MARKING_LLR
+
     def walls_placed(self) -> bool:
         """Whether this corridor's walls were placed (`place_walls`) since its first frame."""
         return "wall+1" in self.tracks
@@ -214,6 +220,9 @@ line on the wall, furniture's edges beyond it)."""
 
 MARKING_LLR = 2.0
 """A line whose marking log-likelihood ratio exceeds this is a marking."""
+
+AT_WALL_MARKING_LLR = 4.5
+"""The same at a tracked wall: the cue on about three more of its frames than without it."""
 
 UNMARKED_LLR = -1.5
 """A line whose ratio is below this is no marking: its frames saw the floor joints inside it end

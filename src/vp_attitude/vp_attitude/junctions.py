@@ -1,13 +1,13 @@
 """Which long floor line along the corridor is a side wall's floor junction (seed §3.1, §5.3).
 
 A wall stands on its junction: beyond the line (away from the corridor's centre) the camera
-sees the wall's foot, not floor. A painted lane line, a guide stripe or a rug's edge has floor
-on both sides. The floor's texture (the tile joints) shows as edge pixels that lie on no line
-along the corridor and on no vertical line; placed on the floor plane z = -h, they fill the
-bands on both sides of a marking, and only the inner band of a junction. A line whose inner
-band has no floor texture either (a dado rail or a window sill, placed on the floor far
-outside the wall) is no junction. Furniture against a wall stands on the floor too: its foot
-is told from the wall by the tracked width (corridor_track).
+sees the wall's foot, not floor. A painted lane line, a guide stripe or a rug's border lies on
+the floor, and the floor's joints run on across it. The floor's texture shows as edge pixels
+on no line along the corridor and on no vertical line, placed on the floor plane z = -h; the
+joints across the corridor inside a line have great circles, and pixels beyond the line on
+them mean the joints continue (`verdict`; told over frames by corridor_track.MarkingEvidence).
+Furniture against a wall stands on the floor too: its foot is told from the wall by the
+tracked width (corridor_track) and by the wall's skirting.
 
 A skirting's top edge, placed on the floor, lies outside its junction by h / (h - s), s the
 skirting's height; the pair measures s, which the end wall's model uses (corridor.py).
@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .corridor_track import MARKING_LLR, UNMARKED_LLR, CorridorParams
+from .corridor_track import CorridorParams
 
 BAND_M = (0.06, 0.4)
 """The bands beside a line, from this far to this far from it on the floor plane, metres (the
@@ -217,10 +217,10 @@ class SidePick:
     skirting_m: float | None
 
 
-def side_junction(own: list[Candidate], kinds: list[str], evidence: list[float], texture: FloorTexture,
-                  min_texture: int, skirting: tuple[float, float, float, bool]) -> SidePick:
+def side_junction(own: list[Candidate], kinds: list[str], marked: list[bool], unmarked: list[bool],
+                  texture: FloorTexture, min_texture: int, skirting: tuple[float, float, float, bool]) -> SidePick:
     """The side's floor junction among its lines `own` (`side_lines`), their verdicts `kinds` and
-    the frames' marking evidence of each (`evidence`: log-likelihood ratios, MarkingEvidence):
+    what the frames so far say of each (MarkingEvidence: a marking, or no marking):
     markings dropped (and a stripe's inner edge with its outer one: a stripe has floor joints
     continuing beyond its outer edge only, where a narrow stripe leaves them room), a wall is told
     by its skirting first, once the skirting's height is
@@ -231,9 +231,9 @@ def side_junction(own: list[Candidate], kinds: list[str], evidence: list[float],
     its foot and top merge into the top edge, which is placed back at its foot; so is a lone line
     with the skirting's face inside it (`is_top_edge`: a pale foot not seen)."""
     s, h, pixel, measured = skirting
-    marked = [abs(c.position) for c, e in zip(own, evidence) if e > MARKING_LLR]
-    kept = [(c, k, e < UNMARKED_LLR) for c, k, e in zip(own, kinds, evidence)
-            if not any(0.0 <= m - abs(c.position) <= STRIPE_M for m in marked)]
+    stripes = [abs(c.position) for c, m in zip(own, marked) if m]
+    kept = [(c, k, u) for c, k, u in zip(own, kinds, unmarked)
+            if not any(0.0 <= m - abs(c.position) <= STRIPE_M for m in stripes)]
     window = h / (h - s) * (1.0 - SKIRTING_TOLERANCE), h / (h - s) * (1.0 + SKIRTING_TOLERANCE)
     for c, _, unmarked in kept if measured else ():
         top = next((t for t in own if window[0] < t.position / c.position < window[1]), None)
