@@ -175,8 +175,9 @@ def _offset(seen: dict, picks: dict, h: float, h_var: float, tracker: CorridorTr
 
     The width is one number per corridor: a pair of another width has furniture on one side (its
     foot is a floor line a wall seems to stand on) or a line that is not the wall, and only the
-    side still at its tracked wall counts. A pair of solid junctions (`picks`: each side's
-    SidePick) up to WIDER_MAX times wider, persisting for WIDER_FRAMES frames, is the walls behind
+    side still at its tracked wall counts. The width starts from a pair of solid junctions
+    (`picks`: each side's SidePick; a rug's edge seen from the rug has no floor inside it), and a
+    solid pair up to WIDER_MAX times wider, persisting for WIDER_FRAMES frames, is the walls behind
     furniture that was seen first: the width restarts from it. One junction alone counts once a
     pair has placed the corridor's walls, or once it is a wall by itself: no marking over its
     frames, and its skirting's top edge beside it (furniture has none). After the turn a lane line
@@ -190,7 +191,7 @@ def _offset(seen: dict, picks: dict, h: float, h_var: float, tracker: CorridorTr
         if wider and tracker.wider_pair(width if solid else None) >= WIDER_FRAMES:
             tracker.reset_width()
             W = None
-        if W is None or abs(width - W) <= WIDTH_TOLERANCE * W:
+        if (W is None and solid) or (W is not None and abs(width - W) <= WIDTH_TOLERANCE * W):
             tracker.update_width(width, yl.variance + yr.variance + (width / h) ** 2 * h_var)
             mid = 0.5 * (yl.position + yr.position)
             return -mid, 0.25 * (yl.variance + yr.variance) + (mid / h) ** 2 * h_var, "floor_pair"
