@@ -102,7 +102,7 @@ def test_a_hung_renderer_times_out_is_killed_and_listed_and_its_povray_sleeps(tm
             assert time.monotonic() < deadline and proc.poll() is None, "POV-Ray never rendered"
             time.sleep(0.05)
         os.kill(pid, signal.SIGSTOP)  # most likely in the middle of a frame
-        settle = time.monotonic() + 10.0  # POV-Ray ends the frame it renders (on a loaded machine, > 1.5 s)
+        settle = time.monotonic() + 30.0  # POV-Ray ends the frame it renders (on a loaded machine, > 10 s once)
         before = _cpu_s(povray)
         while True:
             time.sleep(0.5)
