@@ -175,21 +175,32 @@ def parse_set(items: list[str]) -> tuple[dict, dict]:
     return vp, cor
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def frames_parser(doc: str) -> argparse.ArgumentParser:
+    """A command line over the tracks' frames: --scenes, --resolution and --cache (the rendered frames)."""
+    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
     ap.add_argument("--scenes", nargs="+", required=True)
     ap.add_argument("--resolution", default="640x480")
+    ap.add_argument("--cache", type=Path, default=Path(os.environ.get("TMPDIR", "/tmp")) / "eval_corridor")
+    return ap
+
+
+def simulated_camera(resolution: str, lens: str = "ideal") -> SimulatedCamera:
+    """The simulated camera of a WxH resolution."""
+    w, h = (int(v) for v in resolution.split("x"))
+    return SimulatedCamera(CameraSettings(lens=lens, width=w, height=h))
+
+
+def main() -> None:
+    ap = frames_parser(__doc__)
     ap.add_argument("--lens", default="ideal")
     ap.add_argument("--step-m", type=float, default=1.0)
     ap.add_argument("--drift-m", type=float, default=0.02)
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--cache", type=Path, default=Path(os.environ.get("TMPDIR", "/tmp")) / "eval_corridor")
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--json", type=Path, help="write every frame's record here")
     ap.add_argument("--verbose", action="store_true", help="print every frame")
     args = ap.parse_args()
-    w, h = (int(v) for v in args.resolution.split("x"))
-    camera = SimulatedCamera(CameraSettings(lens=args.lens, width=w, height=h))
+    camera = simulated_camera(args.resolution, args.lens)
     vp_over, cor_over = parse_set(args.set)
     vp = VpParams.load().replace(**vp_over)
     cp = CorridorParams(**(corridor_defaults() | cor_over))

@@ -18,9 +18,7 @@ For each class, the share of its frame-lines on which a cue fires:
 """
 from __future__ import annotations
 
-import argparse
 import math
-import os
 import sys
 from collections import defaultdict
 from pathlib import Path
@@ -33,7 +31,7 @@ import eval_corridor as ec  # noqa: E402
 
 from corridor_world.scene import load_scene  # noqa: E402
 from fisheye_camera.mount import R_BASE_CAM, p_world_cam  # noqa: E402
-from fisheye_render.camera_sim import CameraSettings, SimulatedCamera  # noqa: E402
+from fisheye_render.camera_sim import SimulatedCamera  # noqa: E402
 from vp_attitude import corridor, junctions  # noqa: E402
 from vp_attitude.estimator import estimate_attitude, frame_rng  # noqa: E402
 from vp_attitude.params import VpParams  # noqa: E402
@@ -88,13 +86,8 @@ def scene_cues(name: str, camera: SimulatedCamera, vp: VpParams, cp: corridor.Co
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--scenes", nargs="+", required=True)
-    ap.add_argument("--resolution", default="640x480")
-    ap.add_argument("--cache", type=Path, default=Path(os.environ.get("TMPDIR", "/tmp")) / "eval_corridor")
-    args = ap.parse_args()
-    w, h = (int(v) for v in args.resolution.split("x"))
-    camera = SimulatedCamera(CameraSettings(width=w, height=h))
+    args = ec.frames_parser(__doc__).parse_args()
+    camera = ec.simulated_camera(args.resolution)
     vp, cp = VpParams.load(), corridor.CorridorParams(**ec.corridor_defaults())
     print("share of frame-lines on which the cue fires, % (lines) ·", ", ".join(f"{c}: {k}" for k, c in
                                                                            zip("CTF", CUES)))
