@@ -69,8 +69,9 @@ class FloorTexture:
 
 @dataclass(frozen=True)
 class Verdict:
-    """What the floor says of one line: 'marking' (floor joints continue beyond it), 'junction'
-    (floor texture inside it only) or 'unknown'; `joints`: whether any floor joint was seen inside it."""
+    """What the floor says of one line in one frame: 'marking' (floor joints continue beyond it),
+    'junction' (floor texture inside it, none continuing) or 'unknown'; `joints`: whether any floor
+    joint was seen inside it (without one the frame says nothing of a marking)."""
 
     kind: str
     joints: bool
@@ -220,36 +221,35 @@ class SidePick:
 def side_junction(own: list[Candidate], kinds: list[str], marked: list[bool], unmarked: list[bool],
                   texture: FloorTexture, min_texture: int, skirting: tuple[float, float, float, bool]) -> SidePick:
     """The side's floor junction among its lines `own` (`side_lines`), their verdicts `kinds` and
-    what the frames so far say of each (MarkingEvidence: a marking, or no marking):
-    markings dropped (and a stripe's inner edge with its outer one: a stripe has floor joints
-    continuing beyond its outer edge only, where a narrow stripe leaves them room), a wall is told
-    by its skirting first, once the skirting's height is
-    measured: the innermost line with the skirting's top edge beside it (`skirting`: its height s,
-    whether measured, the camera's height h and the pixel's angle); else the innermost (a
-    skirting's or a dado's top edge lies outside it once assumed on the floor), on which the
-    skirting is measured if it is solid. Where the skirting spans fewer than RESOLVED_PX pixels
-    its foot and top merge into the top edge, which is placed back at its foot; so is a lone line
-    with the skirting's face inside it (`is_top_edge`: a pale foot not seen)."""
+    what the frames so far say of each (MarkingEvidence: `marked`, a marking; `unmarked`, no
+    marking). Markings are dropped, with any line up to STRIPE_M inside one (a stripe's inner edge:
+    beyond it the joints have little room). A wall is told by its skirting first, once the
+    skirting's height is measured: the innermost line with the skirting's top edge beside it
+    (`skirting`: its height s, whether measured, the camera's height h and the pixel's angle); else
+    the innermost (a skirting's or a dado's top edge lies outside it once assumed on the floor), on
+    which the skirting is measured if it is solid. Where the skirting spans fewer than RESOLVED_PX
+    pixels its foot and top merge into the top edge, which is placed back at its foot; so is a lone
+    line with the skirting's face inside it (`is_top_edge`: a pale foot not seen)."""
     s, h, pixel, measured = skirting
     stripes = [abs(c.position) for c, m in zip(own, marked) if m]
     kept = [(c, k, u) for c, k, u in zip(own, kinds, unmarked)
             if not any(0.0 <= m - abs(c.position) <= STRIPE_M for m in stripes)]
     window = h / (h - s) * (1.0 - SKIRTING_TOLERANCE), h / (h - s) * (1.0 + SKIRTING_TOLERANCE)
-    for c, _, unmarked in kept if measured else ():
+    for c, _, clear in kept if measured else ():
         top = next((t for t in own if window[0] < t.position / c.position < window[1]), None)
         if top is not None:
-            return SidePick(c, True, unmarked, h * (1.0 - c.position / top.position))
+            return SidePick(c, True, clear, h * (1.0 - c.position / top.position))
     if not kept:
         return SidePick(None, False, False, None)
-    line, solid, unmarked = kept[0][0], kept[0][1] == "junction", kept[0][2]
+    line, solid, clear = kept[0][0], kept[0][1] == "junction", kept[0][2]
     top = next((t for t, _, _ in kept if solid and is_skirting_of(t.position, line.position)), None)
     if top is not None:
-        return SidePick(line, True, unmarked, h * (1.0 - line.position / top.position))
+        return SidePick(line, True, clear, h * (1.0 - line.position / top.position))
     foot = line.position * (h - s) / h
     if _skirting_px(s, h, line.position, pixel) < RESOLVED_PX or (
             measured and is_top_edge(line.position, foot, texture, min_texture)):
         line = Candidate(foot, line.variance, line.lo, line.hi, line.support)
-    return SidePick(line, solid, unmarked, None)
+    return SidePick(line, solid, clear, None)
 
 
 def _skirting_px(s: float, h: float, distance: float, pixel: float) -> float:
