@@ -99,10 +99,11 @@ def rendered(scene: Scene, source: str, poses: list, camera: SimulatedCamera, ca
 
 
 def run_scene(scene: Scene, poses: list, images: list, model, vp: VpParams, cp: CorridorParams,
-              drift_m: float, seed: int) -> list[dict]:
-    """One record per frame: truth, the corridor pose, and the vision's ms."""
+              drift_m: float, seed: int, tracker: CorridorTracker | None = None) -> list[dict]:
+    """One record per frame: truth, the corridor pose, and the vision's ms (`tracker`: the corridor
+    pose's memory, left as the last frame left it; a new one if None)."""
     rng = np.random.default_rng(seed)
-    predictor, tracker = AttitudePredictor(), CorridorTracker(cp)
+    predictor, tracker = AttitudePredictor(), tracker if tracker is not None else CorridorTracker(cp)
     drift = np.zeros(3)
     rows = []
     for k, ((R_wb, p_wb, i), image) in enumerate(zip(poses, images)):

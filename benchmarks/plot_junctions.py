@@ -9,7 +9,6 @@ floor lines (yellow).
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import sys
 from pathlib import Path
@@ -25,9 +24,7 @@ from fisheye_camera.mount import R_BASE_CAM, p_world_cam  # noqa: E402
 from fisheye_render.camera_sim import CameraSettings, SimulatedCamera  # noqa: E402
 from vp_attitude import corridor  # noqa: E402
 from vp_attitude.corridor_track import MARKING_LLR  # noqa: E402
-from vp_attitude.estimator import estimate_attitude, frame_rng  # noqa: E402
 from vp_attitude.params import VpParams  # noqa: E402
-from vp_attitude.uncertainty import isotropic  # noqa: E402
 
 COLOURS = {"junction": (40, 220, 40), "marking": (40, 40, 255), "other": (40, 220, 240)}  # BGR
 
@@ -51,20 +48,13 @@ def main() -> None:
     camera = SimulatedCamera(CameraSettings())
     poses = ec.track(scene, 1.0, np.random.default_rng([0, 7]))
     images = ec.rendered(scene, args.scene, poses, camera, args.cache)[:args.frame + 1]
-    vp = VpParams.load()
-    tracker = corridor.CorridorTracker(corridor.CorridorParams(**ec.corridor_defaults()))
-    for k, ((R_wb, p_wb, _), image) in enumerate(zip(poses, images)):
-        R_cw = (R_wb @ R_BASE_CAM).T
-        gray = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
-        result = estimate_attitude(gray, camera.model, R_cw, vp, frame_rng(vp.seed, k * 1_000_000_000), isotropic(0.5))
-        if not result.accepted:
-            continue
-        lines = corridor.FrameLines(result.plane_normals, result.plane_labels, camera.model.lift(result.edge_pixels),
-                                    result.edge_plane, result.R_cam_world, math.radians(result.pixel_deg))
-        cam = p_world_cam(R_wb, p_wb)
-        corridor.corridor_pose(lines, cam, R_cw.T, 1e-4, tracker)
-    h = float(cam[2])
-    R_C_cam, _, _ = corridor.corridor_frame(result.R_cam_world)
+    params = corridor.CorridorParams(**ec.corridor_defaults())
+    tracker = corridor.CorridorTracker(params)
+    ec.run_scene(scene, poses[:args.frame + 1], images, camera.model, VpParams.load(), params, 0.0, 0, tracker)
+    R_wb, p_wb, _ = poses[args.frame]
+    h = float(p_world_cam(R_wb, p_wb)[2])
+    R_C_cam, _, _ = corridor.corridor_frame((R_wb @ R_BASE_CAM).T)
+    image = images[-1]
     out = image.copy() if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2BGR)
     for side, seen in tracker.markings.lines.items():
         for line in seen:
