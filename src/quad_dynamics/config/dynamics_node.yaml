@@ -7,6 +7,8 @@ dynamics_node:
     clock_rate_hz: 10.0            # /clock rate, sim time (a multiple of the odometry period); also at every vision instant
     start_pose: [1.0, 0.0, 1.5, 0.0]   # hover start: x, y, z (m, world) and yaw (rad)
     seed: 0                        # seed of every sensor error (noise, biases, scale errors)
+    navigation: inertial           # what the controller flies on and /odom carries: inertial (the profile's IMU/flow/rangefinder filters) or fused (the ESKF of those sensors and the vision, quad_dynamics/fusion.py; needs an inertial profile)
+    vision_latency_s: 0.0          # fused: the vision's measurements are fused this long after their stamp, at their stamp (delayed fusion); 0: at once (lockstep)
     noise_profile: mems            # what the vehicle knows of its state (quadrotor.yaml noise_profiles): ideal (white noise, the seed's), mems, degraded
     collision_radius_m: 0.48       # vehicle radius for wall contact: arm d + rotor r, m
     floor_contact_height_m: 0.1    # centre-of-mass height at which the vehicle touches the floor, m

@@ -93,3 +93,18 @@ navigation_filter:
   velocity_aiding: 0.2           # tilt correction by the flow velocity's innovation, rad/s per m/s
   velocity_bandwidth: 2.0        # flow / accelerometer blend of the horizontal velocity, rad/s
   height_bandwidth: 3.0          # rangefinder / accelerometer blend of the height (critically damped), rad/s
+
+# The fused navigation's error-state Kalman filter (quad_dynamics/fusion.py; dynamics_node
+# `navigation: fused`). The IMU, flow and rangefinder densities and turn-on sigmas are the
+# profile's (the sensors' datasheet); these are the rest.
+fused_filter:
+  accel_bias_walk: 1.0e-4        # accelerometer bias random walk the filter allows, m/s^3/sqrt(Hz) (the sensors hold theirs constant)
+  flow_scale_walk: 1.0e-5        # flow scale factor random walk, 1/sqrt(s)
+  flow_bias_walk: 1.0e-4         # flow bias random walk, m/s/sqrt(s)
+  initial_position_m: 0.001      # sigma of the start position (world's origin: the start is known), m
+  initial_velocity_mps: 0.01     # sigma of the start velocity (hovering), m/s
+  initial_yaw_rad: 0.001         # sigma of the start yaw (world's x: along the first corridor), rad
+  vision_attitude_scale: 1.0     # multiplies /vp_attitude/pose_cov's orientation covariance
+  vision_corridor_scale: 1.0     # multiplies /vp_attitude/corridor's variances (lateral offset, end wall)
+  gate_chi2: [10.83, 13.82, 16.27]  # innovation gates by dimension 1, 2, 3: chi-square at p = 0.999
+  history_s: 1.0                 # how far back a late vision measurement can still be fused at its stamp, s

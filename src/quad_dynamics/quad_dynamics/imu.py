@@ -15,11 +15,25 @@ a bias walk step sigma walk * sqrt(dt) (the Kalibr / Allan-variance convention).
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from .params import InertialSensors
 from .state import PITCH, ROLL, VX, VY, YAW, Z
+
+
+@dataclass(frozen=True)
+class PeriodSample:
+    """The sensors' means over one period (the odometry period): gyro (rad/s) and specific force
+    (m/s^2) in {B}, flow velocity in {V} (m/s), slant range (m); stamped at the period's end.
+    What /imu/data, /flow/velocity and /range/down carry, and the fused navigation's input."""
+
+    t_ns: int
+    gyro: tuple[float, float, float]
+    accel: tuple[float, float, float]
+    flow: tuple[float, float]
+    slant: float
 
 
 class ScaledNormals:
@@ -57,6 +71,8 @@ class Sensors:
         self._noise = ScaledNormals(rng, [spec.gyro_noise_density * white] * 3 + [spec.accel_noise_density * white] * 3
                                     + [spec.gyro_bias_walk * math.sqrt(dt)] * 3 + [spec.flow_noise_density * white] * 2
                                     + [spec.range_noise_density * white])
+        self._sum = [0.0] * 9
+        self._n = 0
 
     def sample(self, s, rates, force) -> tuple[tuple[float, ...], tuple[float, ...], tuple[float, float], float]:
         """(gyro, accel, flow in {V}, range) for the true state s, body rates and specific force."""
@@ -73,4 +89,26 @@ class Sensors:
         k, fb = self.flow_scale, self.flow_bias
         flow = (k[0] * (cy * vx + sy * vy) + fb[0] + n[9], k[1] * (-sy * vx + cy * vy) + fb[1] + n[10])
         slant = s[Z] / (math.cos(s[PITCH]) * math.cos(s[ROLL])) + n[11]
+        acc = self._sum
+        acc[0] += gyro[0]
+        acc[1] += gyro[1]
+        acc[2] += gyro[2]
+        acc[3] += accel[0]
+        acc[4] += accel[1]
+        acc[5] += accel[2]
+        acc[6] += flow[0]
+        acc[7] += flow[1]
+        acc[8] += slant
+        self._n += 1
         return gyro, accel, flow, slant
+
+    def take_mean(self, t_ns: int) -> PeriodSample | None:
+        """The means of the samples since the last call, stamped t_ns (then starts a new period);
+        None if there were none."""
+        if not self._n:
+            return None
+        k = 1.0 / self._n
+        m = [v * k for v in self._sum]
+        self._sum, self._n = [0.0] * 9, 0
+        slant = float(np.float32(m[8]))  # sensor_msgs/Range carries a float32, and so the filter uses one
+        return PeriodSample(t_ns, (m[0], m[1], m[2]), (m[3], m[4], m[5]), (m[6], m[7]), slant)

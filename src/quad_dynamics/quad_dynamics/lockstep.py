@@ -66,6 +66,7 @@ class Lockstep:
         self._publisher_seen: float | None = None
         self._wall0 = 0.0
         self._hold_since = 0.0
+        self._setpoint_in = self._vision_in = False
 
     def try_start(self, publisher_present: bool) -> bool:
         """The start-up gate; True once t_0 may be published (then call ``reached(0)``)."""
@@ -105,6 +106,7 @@ class Lockstep:
             return Event.STOP
         if s.lockstep:
             self.phase, self.hold_ns, self._hold_since = Phase.HOLDING, t_ns, self.clock()
+            self._setpoint_in, self._vision_in = False, True
             self.counters["lockstep_waits"] += 1
         return Event.VISION_INSTANT
 
@@ -112,6 +114,25 @@ class Lockstep:
         """Count a /setpoint stamped t_ns; True if it released the hold (accepted, stamped t_k)."""
         self.counters["setpoints_accepted" if accepted else "setpoints_rejected"] += 1
         if accepted and self.phase is Phase.HOLDING and t_ns == self.hold_ns:
+            self._setpoint_in = True
+            return self._release_when_all_in()
+        return False
+
+    def expect_vision(self) -> None:
+        """The hold at t_k also waits for the vision's messages of t_k (``on_vision``): the
+        fused navigation fuses them before it steps on."""
+        if self.phase is Phase.HOLDING:
+            self._vision_in = False
+
+    def on_vision(self, t_ns: int) -> bool:
+        """The vision's messages stamped t_ns have all come; True if that released the hold."""
+        if self.phase is Phase.HOLDING and t_ns == self.hold_ns:
+            self._vision_in = True
+            return self._release_when_all_in()
+        return False
+
+    def _release_when_all_in(self) -> bool:
+        if self._setpoint_in and self._vision_in:
             self._release()
             return True
         return False
@@ -146,3 +167,23 @@ class Lockstep:
 
     def _stop(self, t_ns: int, reason: str) -> None:
         self.phase, self.hold_ns, self.stopped_at_ns, self.stop_reason = Phase.STOPPED, None, t_ns, reason
+
+
+class VisionArrivals:
+    """Which of a vision instant's messages have come: the frame's status, and for an accepted
+    frame its attitude and its corridor pose. A rejected frame, or a frame that could not be
+    rendered, is complete with its status alone."""
+
+    COMPLETE = frozenset({"accepted", "attitude", "corridor"})
+
+    def __init__(self) -> None:
+        self._seen: dict[int, set[str]] = {}
+
+    def add(self, t_ns: int, what: str) -> bool:
+        """Note one message ('accepted', 'rejected', 'render_failed', 'attitude', 'corridor');
+        True if the instant t_ns is complete with it."""
+        for old in [t for t in self._seen if t < t_ns]:
+            del self._seen[old]
+        seen = self._seen.setdefault(t_ns, set())
+        seen.add(what)
+        return bool(seen & {"rejected", "render_failed"}) or self.COMPLETE <= seen

@@ -60,6 +60,14 @@ class WhiteNoiseNavigation:
         """(pose, twist) variances, ROS order (module docstring)."""
         return list(self._pose_var), list(self._twist_var)
 
+    def covariances(self) -> tuple[np.ndarray, np.ndarray]:
+        """(pose, twist) 6x6 covariances: the variances on the diagonals."""
+        return diagonal_covariances(self.variances())
+
+
+def diagonal_covariances(variances: tuple[list[float], list[float]]) -> tuple[np.ndarray, np.ndarray]:
+    return np.diag(variances[0]), np.diag(variances[1])
+
 
 def rotation_of(q) -> tuple[float, ...]:
     """R_world_base of a unit quaternion (w, x, y, z), row-major as 9 floats."""
@@ -208,3 +216,8 @@ class InertialNavigation:
         v_z = sr2 * wn**3 / 4.0 + sa2 / (4.0 * wn)
         rate = spec.gyro_noise_density**2 / self.dt + spec.gyro_turn_on_bias**2 + spec.gyro_bias_walk**2 * t
         return [xy, xy, z, tilt, tilt, yaw], [v_xy, v_xy, v_z, rate, rate, rate]
+
+    def covariances(self) -> tuple[np.ndarray, np.ndarray]:
+        """(pose, twist) 6x6 covariances: the variances on the diagonals (the two filters' errors
+        are modelled independent)."""
+        return diagonal_covariances(self.variances())

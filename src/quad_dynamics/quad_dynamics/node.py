@@ -4,6 +4,9 @@ A short steady-clock timer advances the simulation in odometry periods (10 ms si
 ``max_periods_per_callback`` of them and ``wall_budget_s`` per callback, so /setpoint callbacks
 interleave, the node can share one executor with the rest of the system, and no burst exceeds
 a subscriber queue. When it may step, and when it holds or stops, is lockstep.Lockstep's call.
+With ``navigation: fused`` it also takes the vision's attitude and corridor pose into the
+flight computer's filter (flight_computer.py), and a hold ends only once they are in.
+What it publishes: publishing.py.
 """
 from __future__ import annotations
 
@@ -14,28 +17,26 @@ import threading
 import time
 
 import rclpy
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from geometry_msgs.msg import PoseStamped
-from nav_msgs.msg import Odometry
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
 from rclpy.clock import Clock, ClockType
-from rclpy.duration import Duration
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
-from rosgraph_msgs.msg import Clock as ClockMsg
-from sensor_msgs.msg import Range
 
 from corridor_world.scene import load_scene
 from fisheye_camera import contract
-from fisheye_camera.messages import set_stamp, stamp_ns
-from fisheye_camera.mount import BASE_FRAME, WORLD_FRAME
+from fisheye_camera.messages import stamp_ns
+from fisheye_camera.mount import T_BASE_CAM
 from fisheye_camera.ros import QOS, declare_from_yaml
-from quad_dynamics.lockstep import STOP_LANDED, STOP_MAX_SIM_TIME, Event, Lockstep, Phase, Schedule
-from quad_dynamics.model import body_velocity, quaternion
-from quad_dynamics.params import load_filter, load_gains, load_profile, load_vehicle
+from quad_dynamics.flight_computer import FusedNavigation, FusionOptions
+from quad_dynamics.lockstep import STOP_MAX_SIM_TIME, Event, Lockstep, Phase, Schedule, VisionArrivals
+from quad_dynamics.params import load_filter, load_fusion, load_gains, load_profile, load_vehicle
+from quad_dynamics.publishing import StatePublisher
 from quad_dynamics.setpoints import setpoint_problem, yaw_of
 from quad_dynamics.sim import Crash, QuadrotorSim, describe_state
-from quad_dynamics.state import EULER, HORIZONTAL, POSITION, POSITION_YAW, RATES, YAW
+from quad_dynamics.state import HORIZONTAL, POSITION
+from quad_dynamics.vision_inputs import stamp_of, vision_attitude, vision_corridor
 
 ACK_TIMEOUT_S = 2.0
 MISSION_COMPLETE = "mission complete"
@@ -48,12 +49,20 @@ class DynamicsNode(Node):
         super().__init__("dynamics_node", **kwargs)
         p = self.p = declare_from_yaml(self, "quad_dynamics", run=("scene", "vision_period_s"))
         vehicle_file = p["vehicle_file"]
+        self.odom_ns = contract.period_ns(1.0 / p["odom_rate_hz"])
+        if p["navigation"] not in ("inertial", "fused"):
+            raise ValueError(f"navigation must be 'inertial' or 'fused', not {p['navigation']!r}")
+        fusion = None
+        if p["navigation"] == "fused":
+            fusion = FusionOptions(load_fusion(vehicle_file), self.odom_ns // round(p["physics_dt_s"] * 1e9),
+                                   contract.period_ns(p["vision_latency_s"]), tuple(float(v) for v in T_BASE_CAM))
+        profile = load_profile(p["noise_profile"], vehicle_file)
         self.sim = QuadrotorSim(
             load_vehicle(vehicle_file), load_gains(p["gains"], vehicle_file), start=tuple(p["start_pose"]),
-            dt_s=p["physics_dt_s"], profile=load_profile(p["noise_profile"], vehicle_file),
-            filter_gains=load_filter(vehicle_file), seed=p["seed"])
+            dt_s=p["physics_dt_s"], profile=profile, filter_gains=load_filter(vehicle_file), fusion=fusion,
+            seed=p["seed"])
+        self.fused = isinstance(self.sim.navigation, FusedNavigation)
         self.scene = load_scene(p["scene"])
-        self.odom_ns = contract.period_ns(1.0 / p["odom_rate_hz"])
         self.clock_ns = contract.period_ns(1.0 / p["clock_rate_hz"])
         vision_ns = contract.period_ns(p["vision_period_s"])
         if self.odom_ns % self.sim.dt_ns or vision_ns % self.odom_ns or self.clock_ns % self.odom_ns:
@@ -65,13 +74,12 @@ class DynamicsNode(Node):
             vision_ns, p["lockstep"], p["lockstep_timeout_s"], p["startup_timeout_s"], p["startup_settle_s"],
             p["real_time_factor"], contract.period_ns(p["max_sim_time_s"])), time.monotonic)
         self.crash: Crash | None = None
-        self.periods_published = 0
-        self.clock_pub = self.create_publisher(ClockMsg, contract.CLOCK, QOS)
-        self.gt_pub = self.create_publisher(Odometry, contract.GROUND_TRUTH, QOS)
-        self.odom_pub = self.create_publisher(Odometry, contract.ODOM, QOS)
-        self.range_pub = self.create_publisher(Range, contract.RANGE_FRONT, QOS)
-        self.diag_pub = self.create_publisher(DiagnosticArray, contract.DIAGNOSTICS, QOS)
-        self._messages()
+        self.out = StatePublisher(self, p, profile, self.clock_ns, vision_ns, self.odom_ns)
+        self.arrivals = VisionArrivals()
+        if self.fused:  # before /setpoint's: a wait cycle that has both takes the vision first
+            self.create_subscription(PoseWithCovarianceStamped, contract.VP_POSE_COV, self.on_vision_attitude, QOS)
+            self.create_subscription(PoseWithCovarianceStamped, contract.VP_CORRIDOR, self.on_vision_corridor, QOS)
+            self.create_subscription(DiagnosticArray, contract.VP_STATUS, self.on_vision_status, QOS)
         self.create_subscription(PoseStamped, contract.SETPOINT, self.on_setpoint, QOS)
         self.create_subscription(DiagnosticArray, contract.DIAGNOSTICS, self.on_diagnostics, QOS)
         steady = Clock(clock_type=ClockType.STEADY_TIME)
@@ -81,7 +89,8 @@ class DynamicsNode(Node):
                                             autostart=False)
         self.get_logger().info(
             f"gains '{p['gains']}', noise profile '{p['noise_profile']}', scene '{self.scene.name}', start "
-            f"{list(p['start_pose'])}, lockstep {p['lockstep']} (vision period {p['vision_period_s']} s)")
+            f"{list(p['start_pose'])}, lockstep {p['lockstep']} (vision period {p['vision_period_s']} s), "
+            f"navigation '{p['navigation']}'" + (f" (vision latency {p['vision_latency_s']} s)" if self.fused else ""))
 
     @property
     def crashed(self) -> bool:
@@ -113,7 +122,32 @@ class DynamicsNode(Node):
             self.hold_timer.cancel()
             self.step_timer.reset()
 
+    def on_vision_attitude(self, msg: PoseWithCovarianceStamped) -> None:
+        self.sim.navigation.vision(vision_attitude(msg))
+        self.vision_in(stamp_of(msg), "attitude")
+
+    def on_vision_corridor(self, msg: PoseWithCovarianceStamped) -> None:
+        m = vision_corridor(msg)
+        if m is not None:
+            self.sim.navigation.vision(m)
+        self.vision_in(stamp_of(msg), "corridor")
+
+    def on_vision_status(self, msg: DiagnosticArray) -> None:
+        if msg.status and msg.status[0].name == contract.VISION_FRAME_STATUS:
+            accepted = msg.status[0].level == DiagnosticStatus.OK
+            self.vision_in(stamp_of(msg), "accepted" if accepted else "rejected")
+
+    def vision_in(self, t_ns: int, what: str) -> None:
+        """Note a vision message; once all of t_k's are in, the hold may end (lockstep.VisionArrivals)."""
+        if self.arrivals.add(t_ns, what) and self.lockstep.on_vision(t_ns):
+            self.hold_timer.cancel()
+            self.step_timer.reset()
+
     def on_diagnostics(self, msg: DiagnosticArray) -> None:
+        if self.fused:
+            for st in msg.status:
+                if st.name == contract.RENDER_STATUS and st.level == DiagnosticStatus.ERROR:
+                    self.vision_in(stamp_ns(msg.header.stamp), "render_failed")
         if any(s.name == contract.PLANNER_STATUS and s.message == MISSION_COMPLETE for s in msg.status):
             if self.lockstep.on_mission_complete(stamp_ns(msg.header.stamp)):
                 self.stopped()
@@ -137,14 +171,16 @@ class DynamicsNode(Node):
     def advance(self, steps: int) -> None:
         """Step one odometry period (or none, at t_0), publish the state, act on the schedule."""
         self.sim.step(steps)
-        self.publish_state()
+        self.out.state(self.sim, self.scene)
         if self.check_landing() or self.check_crash():
             return
         event = self.lockstep.reached(self.sim.t_ns)
         if event is Event.STOP:
             self.stopped()
         elif event is Event.VISION_INSTANT:
-            self.publish_diagnostics()
+            self.publish_status()
+            if self.fused and self.count_publishers(contract.VP_STATUS) > 0:
+                self.lockstep.expect_vision()
             if self.lockstep.phase is Phase.HOLDING:
                 self.step_timer.cancel()
                 self.hold_timer.reset()
@@ -159,13 +195,13 @@ class DynamicsNode(Node):
             f" (timeout {ls.counters['lockstep_timeouts']}); continuing with the last setpoint")
         self.hold_timer.cancel()
         self.step_timer.reset()
-        self.publish_diagnostics()
+        self.publish_status()
 
     def stopped(self) -> None:
         self.step_timer.cancel()
         self.hold_timer.cancel()
         self.get_logger().info(f"stopped at {self.lockstep.stopped_at_ns * 1e-9:.3f} s: {self.lockstep.stop_reason}")
-        self.publish_diagnostics()
+        self.publish_status()
 
     def check_landing(self) -> bool:
         """A landing (sim.touchdown) stops the rotors and the stepping; the process waits for its signal."""
@@ -192,83 +228,18 @@ class DynamicsNode(Node):
         self.step_timer.cancel()
         self.hold_timer.cancel()
         self.get_logger().error(f"CRASH: {self.crash.describe()}")
-        self.publish_diagnostics()
+        self.publish_status()
         return True
 
     # --- publishing -----------------------------------------------------------------------------
 
-    def _messages(self) -> None:
-        """The state messages, built once: each period only fills in what changes."""
-        self.clock_msg = ClockMsg()
-        self.odom_msg, self.gt_msg = Odometry(), Odometry()
-        for msg in (self.odom_msg, self.gt_msg):
-            msg.header.frame_id, msg.child_frame_id = WORLD_FRAME, BASE_FRAME
-        self.range_msg = Range(radiation_type=Range.INFRARED, field_of_view=float(self.p["range_fov_rad"]),
-                               min_range=float(self.p["range_min_m"]), max_range=float(self.p["range_max_m"]))
-        self.range_msg.header.frame_id = BASE_FRAME
 
-    def _fill_odometry(self, msg: Odometry, s) -> Odometry:
-        set_stamp(msg.header.stamp, self.sim.t_ns)
-        pose, twist = msg.pose.pose, msg.twist.twist
-        pose.position.x, pose.position.y, pose.position.z = s[POSITION]
-        o = pose.orientation
-        o.x, o.y, o.z, o.w = quaternion(*s[EULER])
-        v = body_velocity(s)
-        twist.linear.x, twist.linear.y, twist.linear.z = float(v[0]), float(v[1]), float(v[2])
-        twist.angular.x, twist.angular.y, twist.angular.z = s[RATES]
-        return msg
-
-    def publish_state(self) -> None:
-        """/clock (at its own rate and every vision instant), /odom (the estimate, with its
-        variances), /range/front, then /ground_truth/odom (the renderer's trigger) at the current
-        sim time: what the vehicle measures is out before the chain that ends in /setpoint starts."""
-        s, t_ns = self.sim.state, self.sim.t_ns
-        self.periods_published += 1
-        if t_ns % self.clock_ns == 0 or t_ns % self.vision_ns == 0:
-            set_stamp(self.clock_msg.clock, t_ns)
-            self.clock_pub.publish(self.clock_msg)
-        odom = self._fill_odometry(self.odom_msg, self.sim.measured)
-        pose_var, twist_var = self.sim.navigation.variances()
-        for i in range(6):
-            odom.pose.covariance[7 * i], odom.twist.covariance[7 * i] = pose_var[i], twist_var[i]
-        self.odom_pub.publish(odom)
-        rng = self.range_msg
-        set_stamp(rng.header.stamp, t_ns)
-        d = self.scene.range_along(s[HORIZONTAL], s[YAW]) if all(map(math.isfinite, s[POSITION_YAW])) else math.inf
-        rng.range = d if d <= rng.max_range else math.inf
-        self.range_pub.publish(rng)
-        self.gt_pub.publish(self._fill_odometry(self.gt_msg, s))
-
-    def flush(self, timeout_s: float) -> bool:
-        """True once every subscriber acknowledged every message published so far."""
-        deadline = time.monotonic() + timeout_s
-        return all(pub.wait_for_all_acked(Duration(seconds=max(0.0, deadline - time.monotonic())))
-                   for pub in (self.clock_pub, self.odom_pub, self.range_pub, self.gt_pub, self.diag_pub))
-
-    def publish_diagnostics(self) -> None:
-        s, ls = self.sim.state, self.lockstep
-        st = DiagnosticStatus(name=contract.SIMULATOR_STATUS, hardware_id="quad_dynamics")
-        if self.crash:
-            st.level, st.message = DiagnosticStatus.ERROR, f"crashed: {self.crash.describe()}"
-        elif ls.counters["lockstep_timeouts"]:
-            st.level, st.message = DiagnosticStatus.WARN, f"{ls.counters['lockstep_timeouts']} lockstep timeouts"
-        elif ls.phase is Phase.STOPPED:
-            st.level, st.message = DiagnosticStatus.OK, f"stopped: {ls.stop_reason}"
-        else:
-            st.level, st.message = DiagnosticStatus.OK, "running"
-        values = {"sim_time_s": f"{self.sim.t_ns * 1e-9:.3f}", **{k: str(v) for k, v in ls.counters.items()},
-                  "crashed": str(self.crashed).lower(), "gains": self.p["gains"],
-                  "noise_profile": self.p["noise_profile"],
-                  "position": ", ".join(f"{a:.3f}" for a in s[POSITION]), "yaw": f"{s[YAW]:.4f}",
-                  "peak_rotor_speed": f"{self.sim.peak_omega:.1f}"}
-        if ls.stopped_at_ns is not None:
-            values["stopped_at_s"] = f"{ls.stopped_at_ns * 1e-9:.3f}"
-        if ls.stop_reason == STOP_LANDED:
-            values["landed_at_s"] = f"{ls.stopped_at_ns * 1e-9:.3f}"
-        st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
-        msg = DiagnosticArray(status=[st])
-        set_stamp(msg.header.stamp, self.sim.t_ns)
-        self.diag_pub.publish(msg)
+    def publish_status(self) -> None:
+        fused = None
+        if self.fused:  # the start as exact float reprs: a replay starts from the same floats
+            nav = self.sim.navigation
+            fused = {**nav.filter.counters, "filter_start": " ".join(repr(float(v)) for v in nav.start)}
+        self.out.status(self.sim, self.lockstep, self.crash, fused)
 
 
 def main(args=None) -> None:
@@ -285,9 +256,9 @@ def main(args=None) -> None:
     try:
         while not stop.is_set() and not node.done:
             executor.spin_once(timeout_sec=0.1)
-        if not node.flush(ACK_TIMEOUT_S):
+        if not node.out.flush(ACK_TIMEOUT_S):
             node.get_logger().warning(f"some samples not acknowledged after {ACK_TIMEOUT_S} s")
-        node.get_logger().info(f"published {node.periods_published} odometry periods, the last at "
+        node.get_logger().info(f"published {node.out.periods} odometry periods, the last at "
                                f"{node.sim.t_ns * 1e-9:.3f} s")
     finally:
         node.destroy_node()

@@ -143,6 +143,23 @@ class FilterGains:
     height_bandwidth: float
 
 
+@dataclass(frozen=True)
+class FusionSettings:
+    """Settings of the fused navigation's ESKF (fusion.py; units in the YAML): what the sensors'
+    datasheet does not give."""
+
+    accel_bias_walk: float
+    flow_scale_walk: float
+    flow_bias_walk: float
+    initial_position_m: float
+    initial_velocity_mps: float
+    initial_yaw_rad: float
+    vision_attitude_scale: float
+    vision_corridor_scale: float
+    gate_chi2: list[float]
+    history_s: float
+
+
 def resolve_config(path_or_name: str) -> Path:
     """A bare file name resolves to the package's installed config dir; anything else is a path."""
     p = Path(path_or_name)
@@ -201,3 +218,8 @@ def load_profile(name: str, path_or_name: str = DEFAULT_VEHICLE_FILE) -> WhiteNo
 def load_filter(path_or_name: str = DEFAULT_VEHICLE_FILE) -> FilterGains:
     """FilterGains from the ``navigation_filter`` section of a YAML file."""
     return _build(FilterGains, _read(path_or_name).get("navigation_filter", {}), f"{path_or_name}: navigation_filter")
+
+
+def load_fusion(path_or_name: str = DEFAULT_VEHICLE_FILE) -> FusionSettings:
+    """FusionSettings from the ``fused_filter`` section of a YAML file."""
+    return _build(FusionSettings, _read(path_or_name).get("fused_filter", {}), f"{path_or_name}: fused_filter")

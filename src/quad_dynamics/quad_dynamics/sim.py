@@ -13,7 +13,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .control import CascadedPD
-from .imu import Sensors
+from .flight_computer import FusedNavigation, FusionOptions
+from .imu import PeriodSample, Sensors
 from .model import ROTOR_SIGNS, Quadrotor
 from .navigation import InertialNavigation, WhiteNoiseNavigation, settled_at_rest
 from .params import FilterGains, GainSet, InertialSensors, VehicleParams, WhiteNoise
@@ -57,8 +58,11 @@ class QuadrotorSim:
         dt_s: float,
         profile: WhiteNoise | InertialSensors = EXACT,
         filter_gains: FilterGains | None = None,
+        fusion: FusionOptions | None = None,
         seed: int = 0,
     ):
+        """``fusion``: fly on the fused navigation (flight_computer.py) instead of the inertial
+        one; it needs an inertial profile."""
         self.vehicle = vehicle
         self.model = Quadrotor(vehicle)
         self.controller = CascadedPD(vehicle, gains)
@@ -74,7 +78,13 @@ class QuadrotorSim:
         lag = vehicle.motor_time_constant
         self._lag_alpha = 1.0 - math.exp(-self.dt / lag) if lag > 0.0 else 1.0
         rng = np.random.default_rng(seed)
-        if isinstance(profile, InertialSensors):
+        if fusion is not None and not isinstance(profile, InertialSensors):
+            raise ValueError("the fused navigation needs an inertial noise profile (its sensors)")
+        if fusion is not None:
+            sensors = Sensors(profile, self.dt, rng)
+            self.navigation = FusedNavigation(sensors, fusion, self.specific_force, vehicle.g, self.dt, self.state)
+            self.measured = list(self.navigation.estimated)
+        elif isinstance(profile, InertialSensors):
             if filter_gains is None:
                 raise ValueError("an inertial noise profile needs the navigation filter's gains")
             sensors = Sensors(profile, self.dt, rng)
@@ -84,6 +94,16 @@ class QuadrotorSim:
         else:
             self.navigation = WhiteNoiseNavigation(profile, rng)
             self.measured = list(self.state)
+
+    def take_samples(self) -> list[PeriodSample]:
+        """The sensors' period means since the last call (none for the white-noise profile): the
+        fused navigation's own periods, or the inertial one's mean up to now."""
+        nav = self.navigation
+        if isinstance(nav, FusedNavigation):
+            samples, nav.samples = nav.samples, []
+            return samples
+        mean = nav.sensors.take_mean(self.t_ns) if isinstance(nav, InertialNavigation) else None
+        return [mean] if mean else []
 
     def set_setpoint(self, x: float, y: float, z: float, yaw: float) -> None:
         """Position (world, m) and yaw (rad) target of the controller."""

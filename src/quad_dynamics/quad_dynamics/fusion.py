@@ -1,0 +1,253 @@
+"""The fused navigation (no ROS): the ESKF of eskf.py on the IMU, flow, rangefinder and vision.
+
+``NavigationFilter`` is the estimator that dynamics_node runs online and the replay tool runs
+on a bag, through the same two calls in the same order:
+
+- ``period(sample)``: one filter period (the odometry period, 10 ms) of averaged sensor data,
+  as the bag's /imu/data, /flow/velocity and /range/down carry it: first every vision
+  measurement now due, then the propagation, the flow update and the rangefinder update;
+- ``vision(measurement)``: a measurement of /vp_attitude/pose_cov or /vp_attitude/corridor,
+  queued. It is due ``latency_ns`` after its stamp and is fused *at its stamp*: the filter goes
+  back to its state there and runs the periods since again (EKF2's delayed-fusion horizon).
+  With the latency 0 (lockstep) it applies before the period after its stamp.
+
+Measurement models (state and Jacobians: eskf.py):
+
+- flow, in the yaw frame {V}: z = k * (Rz(yaw)^T v)_xy + b_f (scale k, bias b_f: states);
+- rangefinder: the slant range z = p_z / R_22;
+- vision attitude: R_world_base = (R_cam_world)^T R_cam_base, its covariance turned from the
+  camera's axes to the world's; the residual Log(R_meas R^T) is the attitude error itself;
+- corridor pose, in a corridor of direction d (world) and left normal n = e_z x d, for the
+  camera's centre c = p + R t_cam: the lateral offset n.c - l_n and the end-wall distance
+  l_e - d.c. The first corridor's centre line is the world's x axis (l_n = 0 by definition of
+  ``world``); every other centre line, and every end wall, is a landmark of the map, added
+  when first seen. Corridors are told apart by the direction they run in. The corridor's
+  height is not fused: it is /odom's own height (the vision's metric cue), not a measurement.
+"""
+from __future__ import annotations
+
+import bisect
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .eskf import BG, N_CORE, P_, TH, V_, ErrorStateFilter, Nominal, ProcessNoise, log_so3, skew
+from .imu import PeriodSample
+from .navigation import rotation_of
+from .params import FusionSettings, InertialSensors
+
+REFERENCE_CORRIDOR = "corridor_+x"
+ATTITUDE, LATERAL, END_WALL, FLOW, RANGE = "attitude", "lateral", "end_wall", "flow", "range"
+
+
+@dataclass(frozen=True)
+class VisionAttitude:
+    """R_world_base seen by the vision at its image's stamp, and its covariance about the world's axes."""
+
+    t_ns: int
+    R_world_base: np.ndarray
+    cov_world: np.ndarray
+
+
+@dataclass(frozen=True)
+class VisionCorridor:
+    """The corridor pose at its image's stamp: the corridor's frame id, its direction (world,
+    horizontal unit vector), lateral offset and end-wall distance with variances (NaN: unseen)."""
+
+    t_ns: int
+    corridor: str
+    direction: tuple[float, float]
+    lateral: float
+    lateral_var: float
+    end: float
+    end_var: float
+
+
+def start_filter(settings: FusionSettings, spec: InertialSensors, position, q_wxyz, g: float) -> ErrorStateFilter:
+    """The filter at a start position and attitude (a unit quaternion w, x, y, z: as /odom
+    carries it, so that a replay starts from the very same floats): biases 0, flow scale 1;
+    sigmas from the sensors' turn-on errors and the settings."""
+    s = settings
+    R = np.array(rotation_of(q_wxyz)).reshape(3, 3)
+    nominal = Nominal(np.array(position, dtype=float), np.zeros(3), R, np.zeros(3), np.zeros(3),
+                      np.ones(2), np.zeros(2), [])
+    tilt = spec.accel_turn_on_bias / g
+    sigma = np.concatenate([[s.initial_position_m] * 3, [s.initial_velocity_mps] * 3, [tilt, tilt, s.initial_yaw_rad],
+                            [spec.gyro_turn_on_bias] * 3, [spec.accel_turn_on_bias] * 3,
+                            [spec.flow_scale_error] * 2, [spec.flow_bias] * 2])
+    noise = ProcessNoise(spec.gyro_noise_density, spec.accel_noise_density, spec.gyro_bias_walk,
+                         s.accel_bias_walk, s.flow_scale_walk, s.flow_bias_walk)
+    return ErrorStateFilter(nominal, sigma, noise, {i + 1: c for i, c in enumerate(s.gate_chi2)}, g)
+
+
+def yaw_of(R: np.ndarray) -> float:
+    return math.atan2(R[1, 0], R[0, 0])
+
+
+class NavigationFilter:
+    """The fused estimator of the module docstring, with its counters of accepted and rejected updates."""
+
+    def __init__(self, eskf: ErrorStateFilter, spec: InertialSensors, settings: FusionSettings, period_ns: int,
+                 latency_ns: int, t_cam, t0_ns: int = 0):
+        self.f, self.spec, self.settings = eskf, spec, settings
+        self.period_ns, self.latency_ns = period_ns, latency_ns
+        self.dt = period_ns * 1e-9
+        self.t_cam = np.asarray(t_cam, dtype=float)
+        self.t_ns = t0_ns
+        self.gyro = (0.0, 0.0, 0.0)
+        self.yaw = yaw_of(eskf.x.R)  # continuous, like the truth
+        self.pending: list[tuple[int, int, VisionAttitude | VisionCorridor]] = []
+        flow_var, range_var = spec.flow_noise_density**2 / self.dt, spec.range_noise_density**2 / self.dt
+        self._sensor_noise = np.diag([flow_var, flow_var, range_var])
+        keep = max(1, math.ceil(max(settings.history_s * 1e9, latency_ns) / period_ns)) + 1
+        self._keep = keep
+        self.history: list[tuple[int, object, PeriodSample | None]] = [(t0_ns, eskf.snapshot(), None)]
+        kinds = (ATTITUDE, LATERAL, END_WALL, FLOW, RANGE)
+        self.counters = {f"{k}_{a}": 0 for k in kinds for a in ("accepted", "rejected")}
+        self.counters.update(vision_too_old=0, landmarks=0)
+
+    # --- the two calls ---------------------------------------------------------------------------
+
+    def period(self, sample: PeriodSample) -> None:
+        """Fuse the due vision, then one period of sensor data ending at sample.t_ns."""
+        self.apply_due()
+        self._sensors(sample, count=True)
+        self.history.append((sample.t_ns, self.f.snapshot(), sample))
+        if len(self.history) > self._keep:
+            del self.history[0]
+
+    def vision(self, m: VisionAttitude | VisionCorridor) -> None:
+        """Queue a vision measurement (fused at its stamp once due)."""
+        order = 0 if isinstance(m, VisionAttitude) else 1
+        bisect.insort(self.pending, (m.t_ns, order, m), key=lambda e: (e[0], e[1]))
+
+    def apply_due(self) -> bool:
+        """Fuse every queued measurement stamped at most now - latency; True if any was."""
+        applied = False
+        while self.pending and self.pending[0][0] + self.latency_ns <= self.t_ns:
+            stamp = self.pending[0][0]
+            batch = []
+            while self.pending and self.pending[0][0] == stamp:
+                batch.append(self.pending.pop(0)[2])
+            self._at_stamp(stamp, batch)
+            applied = True
+        return applied
+
+    # --- internals -------------------------------------------------------------------------------
+
+    def _sensors(self, sample: PeriodSample, count: bool) -> None:
+        """Propagate over one period and fuse its flow and range (counted unless run again)."""
+        self.f.propagate(sample.gyro, sample.accel, self.dt)
+        self.gyro = sample.gyro
+        self.t_ns = sample.t_ns
+        flow, rng = self._flow_and_range(sample.flow, sample.slant)
+        if count:
+            self._count(FLOW, flow.accepted)
+            self._count(RANGE, rng.accepted)
+
+    def _at_stamp(self, stamp: int, batch: list) -> None:
+        """Go back to the state at ``stamp``, fuse the batch, run the later periods again."""
+        times = [h[0] for h in self.history]
+        if stamp not in times:
+            self.counters["vision_too_old"] += len(batch)
+            return
+        i = times.index(stamp)
+        if i < len(self.history) - 1:
+            self.f.restore(self.history[i][1])
+        for m in batch:
+            self._fuse_vision(m)
+        self.history[i] = (stamp, self.f.snapshot(), self.history[i][2])
+        for j in range(i + 1, len(self.history)):
+            t, _, sample = self.history[j]
+            self._sensors(sample, count=False)
+            self.history[j] = (t, self.f.snapshot(), sample)
+
+    def _count(self, kind: str, accepted: bool | None) -> None:
+        if accepted is not None:
+            self.counters[f"{kind}_{'accepted' if accepted else 'rejected'}"] += 1
+
+    def _flow_and_range(self, flow, slant: float):
+        """The flow (rows 0-1) and the slant range (row 2), gated each on its own."""
+        x, n = self.f.x, self.f.n
+        R, (k0, k1), v = x.R, x.k, x.v
+        psi = math.atan2(R[1, 0], R[0, 0])
+        c, s = math.cos(psi), math.sin(psi)
+        v0, v1 = c * v[0] + s * v[1], -s * v[0] + c * v[1]
+        ux, uy, uz = R[0, 2], R[1, 2], R[2, 2]
+        z = x.p[2]
+        H = np.zeros((3, n))
+        H[0, 3], H[0, 4], H[1, 3], H[1, 4] = k0 * c, k0 * s, -k1 * s, k1 * c
+        H[0, 8], H[1, 8] = k0 * v1, -k1 * v0
+        H[0, 15], H[1, 16], H[0, 17], H[1, 18] = v0, v1, 1.0, 1.0
+        H[2, 2], H[2, 6], H[2, 7] = 1.0 / uz, -z * uy / uz**2, z * ux / uz**2
+        h = np.array([k0 * v0 + x.fb[0], k1 * v1 + x.fb[1], z / uz])
+        var = self._sensor_noise
+        return self.f.update(np.array([flow[0], flow[1], slant]) - h, H, var, blocks=(2, 1))
+
+    def _fuse_vision(self, m: VisionAttitude | VisionCorridor) -> None:
+        if isinstance(m, VisionAttitude):
+            H = np.zeros((3, self.f.n))
+            H[:, TH] = np.eye(3)
+            r = log_so3(m.R_world_base @ self.f.x.R.T)
+            self._count(ATTITUDE, self.f.update(r, H, m.cov_world * self.settings.vision_attitude_scale)[0].accepted)
+            return
+        d = np.array([m.direction[0], m.direction[1], 0.0])
+        normal = np.array([-d[1], d[0], 0.0])
+        scale = self.settings.vision_corridor_scale
+        if math.isfinite(m.lateral) and m.lateral_var >= 0.0:
+            self._corridor_line(LATERAL, normal, m.lateral, m.lateral_var * scale,
+                                None if m.corridor == REFERENCE_CORRIDOR else f"centre:{m.corridor}", -1.0)
+        if math.isfinite(m.end) and m.end_var >= 0.0:
+            self._corridor_line(END_WALL, -d, m.end, m.end_var * scale, f"end:{m.corridor}", 1.0)
+
+    def _corridor_line(self, kind: str, a: np.ndarray, z: float, var: float, landmark: str | None,
+                       sign: float) -> None:
+        """Fuse z = a.c + sign l (c the camera's centre, l the landmark, or 0 without one); a
+        landmark not in the map yet is added from z instead."""
+        x = self.f.x
+        Rt = x.R @ self.t_cam
+        J = np.zeros(N_CORE)
+        J[P_] = a
+        J[TH] = -a @ skew(Rt)
+        h = float(a @ (x.p + Rt))
+        i = self.f.index(landmark) if landmark else None
+        if landmark and i is None:
+            self.f.add_landmark(landmark, (z - h) * sign, -sign * J, var)
+            self.counters["landmarks"] += 1
+            return
+        H = np.zeros((1, self.f.n))
+        H[0, :N_CORE] = J
+        if i is not None:
+            H[0, i] = sign
+            h += sign * x.landmarks[i - N_CORE]
+        self._count(kind, self.f.update([z - h], H, np.array([[var]]))[0].accepted)
+
+    # --- what /odom carries --------------------------------------------------------------------
+
+    def odometry(self) -> tuple[list[float], np.ndarray, np.ndarray]:
+        """(state list of state.py, pose covariance 6x6 in ROS order x y z roll pitch yaw about the
+        world's axes, twist covariance 6x6 in base_link) at the filter's time."""
+        x, P = self.f.x, self.f.P
+        R = x.R
+        state = self.state()
+        idx = np.r_[0:3, 6:9]
+        pose = P[np.ix_(idx, idx)]
+        twist = np.zeros((6, 6))
+        twist[:3, :3] = R.T @ P[V_, V_] @ R
+        twist[3:, 3:] = P[BG, BG] + np.eye(3) * self.spec.gyro_noise_density**2 / self.dt
+        return state, pose, twist
+
+    def state(self) -> list[float]:
+        """The nominal state as a state.py list (rates: the last gyro mean less its bias; yaw
+        continuous across +-pi)."""
+        x = self.f.x
+        R, w = x.R, np.asarray(self.gyro) - x.bg
+        yaw = yaw_of(R)
+        self.yaw = yaw + 2.0 * math.pi * round((self.yaw - yaw) / (2.0 * math.pi))
+        state = [*x.p, self.yaw, math.asin(max(-1.0, min(1.0, -R[2, 0]))), math.atan2(R[2, 1], R[2, 2]), *x.v, *w]
+        return [float(v) for v in state]
+
+    def biases(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.f.x.bg.copy(), self.f.x.ba.copy()
+

@@ -1,0 +1,134 @@
+"""navigation_replay: the fused navigation's filter on a recorded flight, as dynamics_node ran it.
+
+    navigation_replay BAG [--set NAME=V1,V2,...]... [--json PATH]
+
+Without ``--set`` it replays the flight with its own settings (the vehicle file's
+``fused_filter``, the noise profile and ``vision_latency_s`` of the bag's simulator status) and
+checks the replayed /odom against the recorded one, bit for bit: exit 0 if every message is
+the same, 1 if not. With ``--set`` it sweeps a grid of settings (fields of ``fused_filter``, or
+the profile's sensor densities as the filter assumes them) and scores each against the bag's
+ground truth (navigation_errors.py), one line per setting. The vision's measurements are the
+recorded ones: a replay does not close the loop.
+"""
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import itertools
+import json
+import sys
+from pathlib import Path
+
+from fisheye_camera import contract
+
+from .bag_streams import NavigationLog, OdomRecord, read_navigation
+from .fusion import NavigationFilter, start_filter
+from .model import body_velocity, quaternion
+from .navigation_errors import navigation_errors
+from .params import FusionSettings, InertialSensors, load_fusion, load_profile, load_vehicle, node_defaults
+from .state import EULER, POSITION
+
+T_CAM = (0.0, 0.0, -0.10)
+
+
+def record(nav: NavigationFilter) -> OdomRecord:
+    """What dynamics_node publishes on /odom for the filter's present state."""
+    state, pose, twist = nav.odometry()
+    x, y, z, w = quaternion(*state[EULER])
+    v = body_velocity(state)
+    return OdomRecord(tuple(state[POSITION]), (x, y, z, w), (float(v[0]), float(v[1]), float(v[2]), *state[9:12]),
+                      pose, twist)
+
+
+def replay(log: NavigationLog, settings: FusionSettings, spec: InertialSensors, latency_ns: int,
+           g: float) -> dict[int, OdomRecord]:
+    """Run the filter over the log's periods, the vision queued after the period of its stamp,
+    as online; the /odom it would have published, by stamp."""
+    px, py, pz, qw, qx, qy, qz = (float(v) for v in log.simulator["filter_start"].split())
+    period_ns = log.samples[1].t_ns - log.samples[0].t_ns
+    t0 = log.samples[0].t_ns - period_ns
+    nav = NavigationFilter(start_filter(settings, spec, (px, py, pz), (qw, qx, qy, qz), g), spec, settings,
+                           period_ns, latency_ns, T_CAM, t0)
+    vision = iter(log.vision)
+    pending = next(vision, None)
+    out = {t0: record(nav)}
+    for sample in [None, *log.samples]:
+        if sample is not None:
+            nav.period(sample)
+            out[sample.t_ns] = record(nav)
+        while pending is not None and pending.t_ns <= nav.t_ns:
+            nav.vision(pending)
+            pending = next(vision, None)
+    return out
+
+
+def flight_settings(log: NavigationLog) -> tuple[FusionSettings, InertialSensors, int]:
+    """The settings the flight ran with (vehicle file default, the status's profile and latency)."""
+    sim = log.simulator
+    if "filter_start" not in sim:
+        raise ValueError(f"the flight flew on '{sim.get('navigation', 'inertial')}' navigation: no fused filter "
+                         "to replay")
+    vehicle_file = node_defaults()["vehicle_file"]
+    spec = load_profile(sim.get("noise_profile", node_defaults()["noise_profile"]), vehicle_file)
+    if not isinstance(spec, InertialSensors):
+        raise ValueError(f"profile {sim.get('noise_profile')!r} has no sensors to fuse")
+    latency = contract.period_ns(float(sim.get("vision_latency_s", "0.0")))
+    return load_fusion(vehicle_file), spec, latency
+
+
+def grid(sets: list[str], settings: FusionSettings, spec: InertialSensors):
+    """Every combination of the --set values, as (label, settings, spec)."""
+    axes = []
+    for item in sets:
+        name, _, values = item.partition("=")
+        target = "settings" if name in {f.name for f in dataclasses.fields(FusionSettings)} else "spec"
+        if target == "spec" and name not in {f.name for f in dataclasses.fields(InertialSensors)}:
+            raise ValueError(f"--set {name}: not a fused_filter setting nor a sensor density")
+        axes.append([(target, name, float(v)) for v in values.split(",")])
+    for combo in itertools.product(*axes):
+        s, p = settings, spec
+        for target, name, value in combo:
+            if target == "settings":
+                s = dataclasses.replace(s, **{name: value})
+            else:
+                p = dataclasses.replace(p, **{name: value})
+        yield " ".join(f"{n}={v:g}" for _, n, v in combo), s, p
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="navigation_replay", description=__doc__.splitlines()[0])
+    ap.add_argument("bag", type=Path)
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=V1,V2,...")
+    ap.add_argument("--json", type=Path)
+    args = ap.parse_args(argv)
+    try:
+        log = read_navigation(args.bag)
+        settings, spec, latency = flight_settings(log)
+        g = load_vehicle(node_defaults()["vehicle_file"]).g
+        if not args.set:
+            odom = replay(log, settings, spec, latency, g)
+            common = sorted(set(odom) & set(log.odom))
+            differ = [t for t in common if not odom[t].same(log.odom[t])]
+            print(f"{args.bag}: {len(common)} /odom messages replayed, {len(differ)} differ"
+                  + (f" (first at {differ[0] * 1e-9:.3f} s)" if differ else ": bit for bit the same"))
+            results = [{"setting": "flight", "replayed": len(common), "differ": len(differ),
+                        **navigation_errors(log, odom).summary()}]
+        else:
+            results = []
+            for label, s, p in grid(args.set, settings, spec):
+                results.append({"setting": label, **navigation_errors(log, replay(log, s, p, latency, g)).summary()})
+                r = results[-1]
+                print(f"{label}: yaw max {r['odom_yaw_error_max_deg']:.3f} deg, lateral p95 "
+                      f"{r['odom_lateral_error_p95_m']:.4f} m, NEES yaw {r['nees_yaw_mean']:.2f} "
+                      f"({r['nees_yaw_inside']:.0%} inside), lateral {r['nees_lateral_mean']:.2f} "
+                      f"({r['nees_lateral_inside']:.0%} inside)", flush=True)
+    except (OSError, ValueError, KeyError) as e:
+        print(f"navigation_replay: error: {e}", file=sys.stderr)
+        return 2
+    if args.json:
+        args.json.write_text(json.dumps(results, indent=1))
+    return 1 if not args.set and results[0]["differ"] else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

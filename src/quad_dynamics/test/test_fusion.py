@@ -1,0 +1,137 @@
+"""The fused navigation's ESKF without ROS: yaw held by the vision, bias convergence, the gate,
+delayed fusion at a measurement's stamp, and the consistency (NEES) of a straight flight."""
+import math
+
+import numpy as np
+
+from quad_dynamics.eskf import BG, exp_so3, log_so3
+from quad_dynamics.flight_computer import FusedNavigation, FusionOptions
+from quad_dynamics.fusion import REFERENCE_CORRIDOR, VisionAttitude, VisionCorridor
+from quad_dynamics.imu import Sensors
+from quad_dynamics.model import rotation_world_base
+from quad_dynamics.params import load_filter, load_fusion, load_gains, load_profile, load_vehicle
+from quad_dynamics.sim import QuadrotorSim
+from quad_dynamics.state import EULER, N_STATE, POSITION, YAW, Y
+
+V = load_vehicle()
+MEMS = load_profile("mems")
+SETTINGS = load_fusion()
+DT = 0.001
+T_CAM = (0.0, 0.0, -0.10)
+REST = [1.0, 0.0, 1.5, 0.3] + [0.0] * (N_STATE - 4)
+CHI2_1_95 = 5.024  # chi-square, 1 degree of freedom, p = 0.975 (the upper end of the 95 % bounds)
+
+
+def options(latency_s: float = 0.0) -> FusionOptions:
+    return FusionOptions(SETTINGS, 10, round(latency_s * 1e9), T_CAM)
+
+
+def at_rest(seed: int, gyro_z_bias: float | None = None, latency_s: float = 0.0) -> FusedNavigation:
+    """A flight computer on a vehicle hovering still (accelerometer g up, gyro zero rates)."""
+    sensors = Sensors(MEMS, DT, np.random.default_rng(seed))
+    if gyro_z_bias is not None:
+        sensors.gyro_bias[2] = gyro_z_bias
+    return FusedNavigation(sensors, options(latency_s), lambda s, omega: (0.0, 0.0, V.g), V.g, DT, REST)
+
+
+def attitude_seen(t_ns: int, state, sigma: float, rng: np.random.Generator) -> VisionAttitude:
+    """The vision's attitude of the true state, with sigma (rad) of noise about each world axis."""
+    R = exp_so3(rng.standard_normal(3) * sigma) @ rotation_world_base(*state[EULER])
+    return VisionAttitude(t_ns, R, np.eye(3) * sigma**2)
+
+
+def run(nav: FusedNavigation, seconds: float, every_s: float | None = None, sigma: float = 1e-3, seed: int = 0):
+    """Hover for ``seconds``; a vision attitude every ``every_s``; the yaw errors and sigmas at them."""
+    rng, out, t_ns = np.random.default_rng(seed), [], 0
+    steps = round((every_s or seconds) / DT)
+    for _ in range(round(seconds / (every_s or seconds))):
+        for _ in range(steps):
+            nav.estimate(REST, None)
+        t_ns += steps * round(DT * 1e9)
+        _, pose, _ = nav.filter.odometry()
+        out.append((nav.filter.state()[YAW] - REST[YAW], math.sqrt(pose[5, 5])))
+        if every_s:
+            nav.vision(attitude_seen(t_ns, REST, sigma, rng))
+    return out
+
+
+def test_a_yaw_update_every_second_holds_yaw_within_three_sigma_against_a_gyro_bias():
+    bias = 3.0 * MEMS.gyro_turn_on_bias  # 3 sigma of the filter's prior: 3.1 deg/min
+    errors = run(at_rest(seed=2, gyro_z_bias=bias), 60.0, every_s=1.0)
+    assert all(abs(e) <= 3.0 * s for e, s in errors[1:])
+    assert max(abs(e) for e, _ in errors[10:]) < math.radians(0.2)
+    unaided = run(at_rest(seed=2, gyro_z_bias=bias), 60.0)
+    assert abs(unaided[-1][0]) > math.radians(2.5)  # without the vision
+
+
+def test_the_gyro_bias_converges_under_the_vision_attitude():
+    nav = at_rest(seed=4, gyro_z_bias=3.0 * MEMS.gyro_turn_on_bias)
+    run(nav, 60.0, every_s=1.0)
+    bias = nav.filter.f.x.bg
+    truth = np.array(nav.sensors.gyro_bias)
+    sigma = np.sqrt(np.diag(nav.filter.f.P[BG, BG]))
+    assert abs(bias[2] - truth[2]) < 3.0 * sigma[2] and abs(bias[2] - truth[2]) < 1e-4  # was 9e-4
+    assert sigma[2] < 1e-4
+
+
+def test_a_measurement_far_outside_the_gate_is_rejected_and_counted():
+    nav = at_rest(seed=1)
+    run(nav, 2.0, every_s=1.0)
+    before = nav.filter.state()
+    wrong = VisionAttitude(nav.filter.t_ns, rotation_world_base(REST[YAW] + math.radians(10.0), 0.0, 0.0),
+                           np.eye(3) * 1e-6)
+    nav.vision(wrong)
+    nav.estimate(REST, None)
+    assert nav.filter.counters["attitude_rejected"] == 1 and nav.filter.counters["attitude_accepted"] == 2
+    assert abs(nav.filter.state()[YAW] - before[YAW]) < 1e-4
+
+
+def test_a_late_measurement_is_fused_at_its_stamp_exactly_as_one_on_time():
+    """Latency 0.3 s: 0.3 s after the stamp the filter equals the one that fused it on time,
+    and before that it has not fused it yet."""
+    on_time, late = at_rest(seed=5, gyro_z_bias=1e-3), at_rest(seed=5, gyro_z_bias=1e-3, latency_s=0.3)
+    m = None
+    for nav in (on_time, late):
+        for _ in range(1000):
+            nav.estimate(REST, None)
+        m = attitude_seen(nav.filter.t_ns, REST, 1e-3, np.random.default_rng(0))
+        nav.vision(m)
+    for _ in range(290):
+        on_time.estimate(REST, None)
+        late.estimate(REST, None)
+    assert late.filter.counters["attitude_accepted"] == 0
+    for _ in range(20):
+        on_time.estimate(REST, None)
+        late.estimate(REST, None)
+    assert late.filter.counters["attitude_accepted"] == 1
+    np.testing.assert_allclose(late.filter.f.P, on_time.filter.f.P, rtol=1e-9, atol=1e-15)
+    np.testing.assert_allclose(late.filter.state(), on_time.filter.state(), rtol=1e-9, atol=1e-12)
+
+
+def test_the_nees_of_a_straight_flight_with_the_vision_lies_inside_its_bounds():
+    """Along the first corridor at 0.5 m/s with the vision every second (attitude 0.06 deg,
+    lateral offset 3 mm): the yaw's and the lateral position's NEES inside the 95 % chi-square
+    bounds (one degree of freedom) at >= 90 % of the vision instants, their means near 1."""
+    sim = QuadrotorSim(V, load_gains("improved"), start=(1.0, 0.0, 1.5, 0.0), dt_s=DT, profile=MEMS,
+                       filter_gains=load_filter(), fusion=options(), seed=7)
+    rng = np.random.default_rng(1)
+    nees_yaw, nees_y = [], []
+    for k in range(1, 31):
+        sim.set_setpoint(1.0 + 0.5 * k, 0.0, 1.5, 0.0)
+        sim.step(1000)
+        truth, nav = sim.state, sim.navigation.filter
+        est, pose, _ = nav.odometry()
+        e_yaw = log_so3(rotation_world_base(*truth[EULER]) @ nav.f.x.R.T)[2]
+        nees_yaw.append(e_yaw**2 / pose[5, 5])
+        nees_y.append((truth[Y] - est[Y]) ** 2 / pose[1, 1])
+        cam = np.asarray(truth[POSITION]) + rotation_world_base(*truth[EULER]) @ np.asarray(T_CAM)
+        sigma_att, sigma_lat = math.radians(0.06), 0.003
+        sim.navigation.vision(attitude_seen(sim.t_ns, truth, sigma_att, rng))
+        sim.navigation.vision(VisionCorridor(sim.t_ns, REFERENCE_CORRIDOR, (1.0, 0.0),
+                                             cam[1] + rng.normal(0.0, sigma_lat), sigma_lat**2, math.nan, -1.0))
+    for nees in (nees_yaw, nees_y):
+        inside = np.mean(np.asarray(nees[2:]) <= CHI2_1_95)
+        assert inside >= 0.9
+        assert 0.2 < np.mean(nees[2:]) < 2.0
+    assert sim.navigation.filter.counters["lateral_accepted"] >= 28
+    assert abs(sim.state[Y]) < 0.03
