@@ -15,7 +15,10 @@ from corridor_bringup.recorder_node import RecorderNode, message_class
 from corridor_bringup.run_data import read_run
 from corridor_world.scene import load_scene
 from fisheye_render.node import RenderNode
+from quad_dynamics.bag_streams import read_navigation
+from quad_dynamics.navigation_errors import navigation_errors
 from quad_dynamics.node import DynamicsNode
+from quad_dynamics.replay import flight_settings, replay
 from setpoint_planner.node import PlannerNode
 from setpoint_planner.planner import Phase
 from vp_attitude.node import VpAttitudeNode
@@ -34,7 +37,7 @@ def flight(ros, tmp_path):
     return fly(ros, tmp_path, "test_turn")
 
 
-def fly(ros, tmp_path, scene: str) -> tuple:
+def fly(ros, tmp_path, scene: str, **dynamics_params) -> tuple:
     """Fly `scene` at 320x240 until the mission completes (or 120 s of wall time). The range
     sensor is off: with range_max_m 0.1 m every /range/front reading is +inf."""
     ctx, executor, nodes = ros
@@ -49,7 +52,7 @@ def fly(ros, tmp_path, scene: str) -> tuple:
     vision = VpAttitudeNode(context=ctx, parameter_overrides=[SIM])
     render = RenderNode(context=ctx, parameter_overrides=[SIM, *params(scene=scene, width=320, height=240)])
     dynamics = DynamicsNode(context=ctx, parameter_overrides=params(scene=scene, startup_settle_s=0.5,
-                                                                      range_max_m=0.1))
+                                                                      range_max_m=0.1, **dynamics_params))
     for node in (counter, recorder, planner, vision, render, dynamics):
         executor.add_node(node)
         nodes.append(node)
@@ -116,3 +119,25 @@ def test_flies_the_furnished_turn_at_low_resolution(ros, tmp_path):
     keys, _ = corridor_summary(bag, run, scene)
     assert keys["lateral_estimate_error_median_m"] < 0.3
     assert max(scene.lateral_deviation(run.position[:, :2])) < 0.4
+
+
+def test_flies_the_turn_on_the_fused_navigation_and_replays_it_bit_for_bit(ros, tmp_path):
+    """navigation fused at 320x240: the filter takes every accepted frame's attitude and corridor
+    pose (the hold waits for them), /odom's yaw stays within 0.3 deg of the truth, the vehicle
+    within 0.1 m of the centre line, and the replay tool reproduces the recorded /odom exactly."""
+    planner, dynamics, _, bag = fly(ros, tmp_path, "test_turn", navigation="fused")
+    assert not dynamics.crashed
+    assert planner.planner.phase is Phase.COMPLETE and planner.planner.turn_position is not None
+    c = dynamics.sim.navigation.filter.counters
+    accepted = planner.planner.counters.accepted
+    # every accepted frame but the last, at the stop instant: no period follows it to fuse it in
+    assert c["attitude_accepted"] + c["attitude_rejected"] == accepted - 1
+    assert c["attitude_accepted"] >= 0.8 * accepted and c["lateral_accepted"] >= 0.5 * accepted
+    assert c["landmarks"] >= 2  # the first corridor's end wall, the second's centre line
+    log = read_navigation(bag)
+    errors = navigation_errors(log)
+    assert max(abs(errors.yaw_deg)) < 0.3
+    assert max(load_scene("test_turn").lateral_deviation(read_run(bag).position[:, :2])) < 0.1
+    settings, spec, latency = flight_settings(log)
+    odom = replay(log, settings, spec, latency, dynamics.sim.vehicle.g).odom
+    assert len(odom) == len(log.odom) and all(odom[t].same(log.odom[t]) for t in log.odom)

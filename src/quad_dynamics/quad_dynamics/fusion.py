@@ -106,6 +106,7 @@ class NavigationFilter:
         kinds = (ATTITUDE, LATERAL, END_WALL, FLOW, RANGE)
         self.counters = {f"{k}_{a}": 0 for k in kinds for a in ("accepted", "rejected")}
         self.counters.update(vision_too_old=0, landmarks=0)
+        self.vision_log: list[tuple[int, str, bool]] = []  # (stamp, kind, accepted) of every vision update
 
     # --- the two calls ---------------------------------------------------------------------------
 
@@ -190,21 +191,25 @@ class NavigationFilter:
             H = np.zeros((3, self.f.n))
             H[:, TH] = np.eye(3)
             r = log_so3(m.R_world_base @ self.f.x.R.T)
-            self._count(ATTITUDE, self.f.update(r, H, m.cov_world * self.settings.vision_attitude_scale)[0].accepted)
+            ok = self.f.update(r, H, m.cov_world * self.settings.vision_attitude_scale)[0].accepted
+            self._count(ATTITUDE, ok)
+            self.vision_log.append((m.t_ns, ATTITUDE, ok))
             return
         d = np.array([m.direction[0], m.direction[1], 0.0])
         normal = np.array([-d[1], d[0], 0.0])
         scale = self.settings.vision_corridor_scale
         if math.isfinite(m.lateral) and m.lateral_var >= 0.0:
-            self._corridor_line(LATERAL, normal, m.lateral, m.lateral_var * scale,
-                                None if m.corridor == REFERENCE_CORRIDOR else f"centre:{m.corridor}", -1.0)
+            ok = self._corridor_line(LATERAL, normal, m.lateral, m.lateral_var * scale,
+                                     None if m.corridor == REFERENCE_CORRIDOR else f"centre:{m.corridor}", -1.0)
+            self.vision_log.append((m.t_ns, LATERAL, ok))
         if math.isfinite(m.end) and m.end_var >= 0.0:
-            self._corridor_line(END_WALL, -d, m.end, m.end_var * scale, f"end:{m.corridor}", 1.0)
+            ok = self._corridor_line(END_WALL, -d, m.end, m.end_var * scale, f"end:{m.corridor}", 1.0)
+            self.vision_log.append((m.t_ns, END_WALL, ok))
 
     def _corridor_line(self, kind: str, a: np.ndarray, z: float, var: float, landmark: str | None,
-                       sign: float) -> None:
+                       sign: float) -> bool:
         """Fuse z = a.c + sign l (c the camera's centre, l the landmark, or 0 without one); a
-        landmark not in the map yet is added from z instead."""
+        landmark not in the map yet is added from z instead. True if fused or added."""
         x = self.f.x
         Rt = x.R @ self.t_cam
         J = np.zeros(N_CORE)
@@ -215,13 +220,15 @@ class NavigationFilter:
         if landmark and i is None:
             self.f.add_landmark(landmark, (z - h) * sign, -sign * J, var)
             self.counters["landmarks"] += 1
-            return
+            return True
         H = np.zeros((1, self.f.n))
         H[0, :N_CORE] = J
         if i is not None:
             H[0, i] = sign
             h += sign * x.landmarks[i - N_CORE]
-        self._count(kind, self.f.update([z - h], H, np.array([[var]]))[0].accepted)
+        ok = self.f.update([z - h], H, np.array([[var]]))[0].accepted
+        self._count(kind, ok)
+        return ok
 
     # --- what /odom carries --------------------------------------------------------------------
 
@@ -248,6 +255,8 @@ class NavigationFilter:
         state = [*x.p, self.yaw, math.asin(max(-1.0, min(1.0, -R[2, 0]))), math.atan2(R[2, 1], R[2, 2]), *x.v, *w]
         return [float(v) for v in state]
 
-    def biases(self) -> tuple[np.ndarray, np.ndarray]:
-        return self.f.x.bg.copy(), self.f.x.ba.copy()
+    def landmarks(self) -> dict[str, float]:
+        """The map: 'end:<corridor frame>' (the end wall's coordinate along the corridor's
+        direction) and 'centre:<corridor frame>' (the centre line's along its left normal), m."""
+        return dict(zip(self.f.names, self.f.x.landmarks))
 

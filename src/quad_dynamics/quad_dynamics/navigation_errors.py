@@ -3,7 +3,11 @@ normalised estimation error squared (NEES), from a bag's /odom covariances.
 
 The lateral error is /odom's position error across the corridor the vehicle is in (the normal of
 the corridor frame of the vision's latest corridor pose; the first corridor's before any): in the
-first corridor, its error in the offset from the centre line (the world's x axis).
+first corridor, its error in the offset from the centre line (the world's x axis). In a later
+corridor it carries the position error along the first that the turn turned across; the fused
+filter places that corridor's centre line with the same error (a landmark of its map), so its
+offset from its own centre line, ``relative_lateral``, is what it flies on: that error needs the
+scene's true centre lines and the filter's map (a replay's, replay.py: the same as online).
 """
 from __future__ import annotations
 
@@ -45,6 +49,37 @@ class NavigationErrors:
             out[f"nees_{name}_mean"] = float(np.mean(nees)) if len(nees) else math.nan
             out[f"nees_{name}_inside"] = float(np.mean((nees >= lo) & (nees <= hi))) if len(nees) else math.nan
         return out
+
+
+def relative_lateral(log: NavigationLog, errors: NavigationErrors, maps: list[tuple[int, dict[str, float]]],
+                     centre_lines: dict[str, float]) -> np.ndarray:
+    """At the instants of the filter's ``maps`` (stamp, landmarks): the error of /odom's offset from
+    the filter's own centre line of the corridor it is in (``centre_lines``: the true ones, by
+    corridor frame id; the first corridor's is 0 and no landmark)."""
+    frames = log.corridor_frames
+    frame_t = np.array([f[0] for f in frames], dtype=np.int64)
+    out = []
+    for t_ns, landmarks in maps:
+        i = int(np.searchsorted(errors.t, t_ns * 1e-9 - 1e-6))
+        if i >= len(errors.t) or abs(errors.t[i] - t_ns * 1e-9) > 1e-6:
+            continue
+        k = int(np.searchsorted(frame_t, t_ns, side="right")) - 1
+        frame = frames[k][1] if k >= 0 else "corridor_+x"
+        estimated = landmarks.get(f"centre:{frame}", 0.0 if frame == "corridor_+x" else None)
+        if estimated is not None:
+            out.append(errors.lateral_m[i] - (estimated - centre_lines.get(frame, 0.0)))
+    return np.array(out)
+
+
+def true_centre_lines(corridors) -> dict[str, float]:
+    """corridor frame id -> the centre line's coordinate along the corridor's left normal, for
+    scene corridors (start on the centre line, direction an axis)."""
+    out = {}
+    for c in corridors:
+        d = np.asarray(c.direction, dtype=float)
+        frame = f"corridor_{'+' if d.sum() > 0 else '-'}{'x' if abs(d[0]) > 0.5 else 'y'}"
+        out.setdefault(frame, float(np.asarray(c.start) @ np.array([-d[1], d[0]])))
+    return out
 
 
 def normal_of(frame_id: str) -> np.ndarray:

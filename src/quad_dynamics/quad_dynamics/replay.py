@@ -1,14 +1,17 @@
 """navigation_replay: the fused navigation's filter on a recorded flight, as dynamics_node ran it.
 
-    navigation_replay BAG [--set NAME=V1,V2,...]... [--json PATH]
+    navigation_replay BAG [--set NAME=V1,V2,...]... [--drop-vision START:END] [--json PATH]
 
 Without ``--set`` it replays the flight with its own settings (the vehicle file's
 ``fused_filter``, the noise profile and ``vision_latency_s`` of the bag's simulator status) and
 checks the replayed /odom against the recorded one, bit for bit: exit 0 if every message is
 the same, 1 if not. With ``--set`` it sweeps a grid of settings (fields of ``fused_filter``, or
 the profile's sensor densities as the filter assumes them) and scores each against the bag's
-ground truth (navigation_errors.py), one line per setting. The vision's measurements are the
-recorded ones: a replay does not close the loop.
+ground truth (navigation_errors.py), one line per setting. ``--drop-vision START:END`` (sim
+seconds) replays a vision outage: no vision measurement stamped in [START, END) is fused, and
+the report says how the covariance grew, whether the first frame after the gap was accepted,
+and the errors 5 s after it against before it. The vision's measurements are the recorded
+ones: a replay does not close the loop.
 """
 from __future__ import annotations
 
@@ -17,7 +20,10 @@ import dataclasses
 import itertools
 import json
 import sys
+from dataclasses import dataclass
 from pathlib import Path
+
+import numpy as np
 
 from fisheye_camera import contract
 
@@ -40,10 +46,19 @@ def record(nav: NavigationFilter) -> OdomRecord:
                       pose, twist)
 
 
+@dataclass
+class Replay:
+    """A replay's /odom by stamp, its map at every vision instant, and its filter at the end."""
+
+    odom: dict[int, OdomRecord]
+    maps: list[tuple[int, dict[str, float]]]
+    nav: NavigationFilter
+
+
 def replay(log: NavigationLog, settings: FusionSettings, spec: InertialSensors, latency_ns: int,
-           g: float) -> dict[int, OdomRecord]:
+           g: float) -> Replay:
     """Run the filter over the log's periods, the vision queued after the period of its stamp,
-    as online; the /odom it would have published, by stamp."""
+    as online (module docstring)."""
     px, py, pz, qw, qx, qy, qz = (float(v) for v in log.simulator["filter_start"].split())
     period_ns = log.samples[1].t_ns - log.samples[0].t_ns
     t0 = log.samples[0].t_ns - period_ns
@@ -51,15 +66,42 @@ def replay(log: NavigationLog, settings: FusionSettings, spec: InertialSensors, 
                            period_ns, latency_ns, T_CAM, t0)
     vision = iter(log.vision)
     pending = next(vision, None)
-    out = {t0: record(nav)}
+    out, maps = {t0: record(nav)}, []
     for sample in [None, *log.samples]:
         if sample is not None:
             nav.period(sample)
             out[sample.t_ns] = record(nav)
+        if pending is not None and pending.t_ns <= nav.t_ns:
+            maps.append((nav.t_ns, nav.landmarks()))
         while pending is not None and pending.t_ns <= nav.t_ns:
             nav.vision(pending)
             pending = next(vision, None)
-    return out
+    return Replay(out, maps, nav)
+
+
+def outage(log: NavigationLog, odom: dict[int, OdomRecord], nav: NavigationFilter, start_s: float,
+           end_s: float) -> dict:
+    """How a replay with no vision in [start_s, end_s) fared (module docstring)."""
+    e = navigation_errors(log, odom)
+    v = e.at_vision
+
+    def sigma(t_s: float) -> tuple[float, float]:
+        i = int(np.searchsorted(e.t, t_s - 1e-6))
+        r = odom[round(e.t[i] * 1e9)]
+        return float(np.sqrt(r.pose_cov[5, 5])), float(np.sqrt(r.pose_cov[1, 1]))
+
+    before = v & (e.t >= start_s - 5.0) & (e.t < start_s)
+    after_t = e.t[v & (e.t >= end_s + 5.0)]
+    after = (e.t == after_t[0]) if len(after_t) else np.zeros_like(v)
+    first = min((t for t, _, _ in nav.vision_log if t >= end_s * 1e9), default=None)
+    return {"sigma_yaw_deg_start_end": [float(np.degrees(sigma(start_s)[0])), float(np.degrees(sigma(end_s)[0]))],
+            "sigma_y_m_start_end": [sigma(start_s)[1], sigma(end_s)[1]],
+            "first_after_s": None if first is None else first * 1e-9,
+            "first_after_accepted": [k for t, k, ok in nav.vision_log if t == first and ok],
+            "yaw_rms_before_deg": float(np.sqrt(np.mean(e.yaw_deg[before] ** 2))),
+            "yaw_5s_after_deg": float(np.abs(e.yaw_deg[after]).max()) if after.any() else None,
+            "lateral_rms_before_m": float(np.sqrt(np.mean(e.lateral_m[before] ** 2))),
+            "lateral_5s_after_m": float(np.abs(e.lateral_m[after]).max()) if after.any() else None}
 
 
 def flight_settings(log: NavigationLog) -> tuple[FusionSettings, InertialSensors, int]:
@@ -95,39 +137,63 @@ def grid(sets: list[str], settings: FusionSettings, spec: InertialSensors):
         yield " ".join(f"{n}={v:g}" for _, n, v in combo), s, p
 
 
+def check(bag: Path, log: NavigationLog, flight: tuple, g: float) -> dict:
+    """Replay with the flight's own settings; how many /odom messages differ from the bag's."""
+    odom = replay(log, *flight, g).odom
+    common = sorted(set(odom) & set(log.odom))
+    differ = [t for t in common if not odom[t].same(log.odom[t])]
+    print(f"{bag}: {len(common)} /odom messages replayed, {len(differ)} differ"
+          + (f" (first at {differ[0] * 1e-9:.3f} s)" if differ else ": bit for bit the same"))
+    return {"setting": "flight", "replayed": len(common), "differ": len(differ), **navigation_errors(log, odom).summary()}
+
+
+def sweep(log: NavigationLog, sets: list[str], flight: tuple, g: float) -> list[dict]:
+    """One replay per setting of the grid, scored against the ground truth."""
+    settings, spec, latency = flight
+    results = []
+    for label, s, p in grid(sets, settings, spec):
+        r = {"setting": label, **navigation_errors(log, replay(log, s, p, latency, g).odom).summary()}
+        results.append(r)
+        print(f"{label}: yaw max {r['odom_yaw_error_max_deg']:.3f} deg, lateral p95 "
+              f"{r['odom_lateral_error_p95_m']:.4f} m, NEES yaw {r['nees_yaw_mean']:.2f} "
+              f"({r['nees_yaw_inside']:.0%} inside), lateral {r['nees_lateral_mean']:.2f} "
+              f"({r['nees_lateral_inside']:.0%} inside)", flush=True)
+    return results
+
+
+def drop_vision(log: NavigationLog, window: str, flight: tuple, g: float) -> dict:
+    """Replay with no vision in the window START:END (s); the outage's report."""
+    start_s, end_s = (float(v) for v in window.split(":"))
+    kept = [m for m in log.vision if not start_s * 1e9 <= m.t_ns < end_s * 1e9]
+    r = replay(dataclasses.replace(log, vision=kept), *flight, g)
+    result = {"setting": f"vision dropped {start_s:g}-{end_s:g} s", **outage(log, r.odom, r.nav, start_s, end_s)}
+    print(json.dumps(result, indent=1))
+    return result
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="navigation_replay", description=__doc__.splitlines()[0])
     ap.add_argument("bag", type=Path)
     ap.add_argument("--set", action="append", default=[], metavar="NAME=V1,V2,...")
+    ap.add_argument("--drop-vision", metavar="START:END", help="no vision fused in [START, END) s")
     ap.add_argument("--json", type=Path)
     args = ap.parse_args(argv)
     try:
         log = read_navigation(args.bag)
-        settings, spec, latency = flight_settings(log)
+        flight = flight_settings(log)
         g = load_vehicle(node_defaults()["vehicle_file"]).g
-        if not args.set:
-            odom = replay(log, settings, spec, latency, g)
-            common = sorted(set(odom) & set(log.odom))
-            differ = [t for t in common if not odom[t].same(log.odom[t])]
-            print(f"{args.bag}: {len(common)} /odom messages replayed, {len(differ)} differ"
-                  + (f" (first at {differ[0] * 1e-9:.3f} s)" if differ else ": bit for bit the same"))
-            results = [{"setting": "flight", "replayed": len(common), "differ": len(differ),
-                        **navigation_errors(log, odom).summary()}]
+        if args.drop_vision:
+            results = [drop_vision(log, args.drop_vision, flight, g)]
+        elif args.set:
+            results = sweep(log, args.set, flight, g)
         else:
-            results = []
-            for label, s, p in grid(args.set, settings, spec):
-                results.append({"setting": label, **navigation_errors(log, replay(log, s, p, latency, g)).summary()})
-                r = results[-1]
-                print(f"{label}: yaw max {r['odom_yaw_error_max_deg']:.3f} deg, lateral p95 "
-                      f"{r['odom_lateral_error_p95_m']:.4f} m, NEES yaw {r['nees_yaw_mean']:.2f} "
-                      f"({r['nees_yaw_inside']:.0%} inside), lateral {r['nees_lateral_mean']:.2f} "
-                      f"({r['nees_lateral_inside']:.0%} inside)", flush=True)
+            results = [check(args.bag, log, flight, g)]
     except (OSError, ValueError, KeyError) as e:
         print(f"navigation_replay: error: {e}", file=sys.stderr)
         return 2
     if args.json:
         args.json.write_text(json.dumps(results, indent=1))
-    return 1 if not args.set and results[0]["differ"] else 0
+    return 1 if results[0].get("differ") else 0
 
 
 if __name__ == "__main__":

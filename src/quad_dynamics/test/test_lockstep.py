@@ -10,6 +10,7 @@ from quad_dynamics.lockstep import (
     Lockstep,
     Phase,
     Schedule,
+    VisionArrivals,
 )
 
 V = 1_000_000_000  # vision period, ns
@@ -81,6 +82,37 @@ def test_holds_at_every_vision_instant_and_only_an_accepted_setpoint_for_t_k_rel
     assert events.count(Event.NONE) == 99 and events[-1] is Event.VISION_INSTANT and ls.hold_ns == V
     assert ls.counters == {"lockstep_waits": 2, "lockstep_timeouts": 0, "setpoints_accepted": 2,
                            "setpoints_rejected": 1}
+
+
+@pytest.mark.parametrize("setpoint_first", [True, False])
+def test_a_hold_that_expects_the_vision_ends_once_the_setpoint_and_the_vision_are_both_in(setpoint_first):
+    ls, clock = started()
+    ls.reached(0)
+    ls.expect_vision()
+    first, second = ((lambda: ls.on_setpoint(0, True)), (lambda: ls.on_vision(0)))[::1 if setpoint_first else -1]
+    assert not ls.on_vision(V)  # another instant's vision
+    assert not first() and ls.phase is Phase.HOLDING
+    assert second() and ls.phase is Phase.STEPPING
+    fly_to(ls, 0, V)
+    assert ls.phase is Phase.HOLDING and ls.on_setpoint(V, True)  # this hold expects no vision
+
+
+def test_the_timeout_ends_a_hold_still_waiting_for_the_vision():
+    ls, clock = started(timeout_s=5.0)
+    ls.reached(0)
+    ls.expect_vision()
+    assert not ls.on_setpoint(0, True)
+    clock.t += 5.0
+    assert ls.check_timeout() and ls.phase is Phase.STEPPING
+
+
+def test_vision_arrivals_complete_an_instant_with_its_status_and_for_an_accepted_frame_both_measurements():
+    a = VisionArrivals()
+    assert not a.add(0, "attitude") and not a.add(0, "accepted")
+    assert a.add(0, "corridor")
+    assert a.add(V, "rejected")
+    assert a.add(2 * V, "render_failed")
+    assert not a.add(3 * V, "corridor") and not a.add(3 * V, "attitude") and a.add(3 * V, "accepted")
 
 
 def test_timeout_releases_after_timeout_s_of_wall_time_and_is_counted():
