@@ -144,7 +144,8 @@ def check(bag: Path, log: NavigationLog, flight: tuple, g: float) -> dict:
     differ = [t for t in common if not odom[t].same(log.odom[t])]
     print(f"{bag}: {len(common)} /odom messages replayed, {len(differ)} differ"
           + (f" (first at {differ[0] * 1e-9:.3f} s)" if differ else ": bit for bit the same"))
-    return {"setting": "flight", "replayed": len(common), "differ": len(differ), **navigation_errors(log, odom).summary()}
+    return {"setting": "flight", "replayed": len(common), "differ": len(differ),
+            **navigation_errors(log, odom).summary()}
 
 
 def sweep(log: NavigationLog, sets: list[str], flight: tuple, g: float) -> list[dict]:
