@@ -38,6 +38,7 @@ CONTRACT_TOPICS: dict[str, str] = {
     "/vp_attitude/status": "diagnostic_msgs/msg/DiagnosticArray",
     "/vp_attitude/debug_image": "sensor_msgs/msg/Image",
     "/vp_attitude/corridor": "geometry_msgs/msg/PoseWithCovarianceStamped",
+    "/navigation/corridor": "geometry_msgs/msg/PoseWithCovarianceStamped",
     "/diagnostics": "diagnostic_msgs/msg/DiagnosticArray",
 }
 

@@ -210,25 +210,46 @@ class NavigationFilter:
                        sign: float) -> bool:
         """Fuse z = a.c + sign l (c the camera's centre, l the landmark, or 0 without one); a
         landmark not in the map yet is added from z instead. True if fused or added."""
+        h, H, J = self._line(a, landmark, sign)
+        if landmark and self.f.index(landmark) is None:
+            self.f.add_landmark(landmark, (z - h) * sign, -sign * J, var)
+            self.counters["landmarks"] += 1
+            return True
+        ok = self.f.update([z - h], H, np.array([[var]]))[0].accepted
+        self._count(kind, ok)
+        return ok
+
+    def _line(self, a: np.ndarray, landmark: str | None, sign: float) -> tuple[float, np.ndarray, np.ndarray]:
+        """h = a.c + sign l at the nominal state, its Jacobian H (1 x n; without the landmark's entry
+        if it is not in the map) and the core part J of it."""
         x = self.f.x
         Rt = x.R @ self.t_cam
         J = np.zeros(N_CORE)
         J[P_] = a
         J[TH] = -a @ skew(Rt)
         h = float(a @ (x.p + Rt))
-        i = self.f.index(landmark) if landmark else None
-        if landmark and i is None:
-            self.f.add_landmark(landmark, (z - h) * sign, -sign * J, var)
-            self.counters["landmarks"] += 1
-            return True
         H = np.zeros((1, self.f.n))
         H[0, :N_CORE] = J
+        i = self.f.index(landmark) if landmark else None
         if i is not None:
             H[0, i] = sign
             h += sign * x.landmarks[i - N_CORE]
-        ok = self.f.update([z - h], H, np.array([[var]]))[0].accepted
-        self._count(kind, ok)
-        return ok
+        return h, H, J
+
+    def corridor_pose(self, corridor: str, direction: tuple[float, float]) -> tuple[float, float, float, float]:
+        """The filter's own corridor pose in a corridor of its map: (lateral offset, its variance,
+        end-wall distance, its variance) of the camera, as the vision's corridor pose defines them;
+        NaN and -1 for what the map does not hold."""
+        d = np.array([direction[0], direction[1], 0.0])
+        out = []
+        for a, landmark, sign in ((np.array([-d[1], d[0], 0.0]), None if corridor == REFERENCE_CORRIDOR
+                                   else f"centre:{corridor}", -1.0), (-d, f"end:{corridor}", 1.0)):
+            if landmark and self.f.index(landmark) is None:
+                out += [math.nan, -1.0]
+                continue
+            h, H, _ = self._line(a, landmark, sign)
+            out += [h, float(H[0] @ self.f.P @ H[0])]
+        return out[0], out[1], out[2], out[3]
 
     # --- what /odom carries --------------------------------------------------------------------
 

@@ -30,7 +30,9 @@ from fisheye_camera.messages import stamp_ns
 from fisheye_camera.mount import T_BASE_CAM
 from fisheye_camera.ros import QOS, declare_from_yaml
 from quad_dynamics.flight_computer import FusedNavigation, FusionOptions
+from quad_dynamics.fusion import REFERENCE_CORRIDOR
 from quad_dynamics.lockstep import STOP_MAX_SIM_TIME, Event, Lockstep, Phase, Schedule, VisionArrivals
+from quad_dynamics.node_messages import corridor_message
 from quad_dynamics.params import load_filter, load_fusion, load_gains, load_profile, load_vehicle
 from quad_dynamics.publishing import StatePublisher
 from quad_dynamics.setpoints import setpoint_problem, yaw_of
@@ -76,7 +78,10 @@ class DynamicsNode(Node):
         self.crash: Crash | None = None
         self.out = StatePublisher(self, p, profile, self.clock_ns, vision_ns, self.odom_ns)
         self.arrivals = VisionArrivals()
+        self.corridor = (REFERENCE_CORRIDOR, (1.0, 0.0))  # the corridor the vision last saw, and its direction
+        self.width = (math.nan, -1.0)                      # and its width, with variance
         if self.fused:  # before /setpoint's: a wait cycle that has both takes the vision first
+            self.nav_corridor_pub = self.create_publisher(PoseWithCovarianceStamped, contract.NAV_CORRIDOR, QOS)
             self.create_subscription(PoseWithCovarianceStamped, contract.VP_POSE_COV, self.on_vision_attitude, QOS)
             self.create_subscription(PoseWithCovarianceStamped, contract.VP_CORRIDOR, self.on_vision_corridor, QOS)
             self.create_subscription(DiagnosticArray, contract.VP_STATUS, self.on_vision_status, QOS)
@@ -130,6 +135,8 @@ class DynamicsNode(Node):
         m = vision_corridor(msg)
         if m is not None:
             self.sim.navigation.vision(m)
+            self.corridor = (m.corridor, m.direction)
+            self.width = (msg.pose.pose.orientation.z, msg.pose.covariance[contract.CORRIDOR_WIDTH])
         self.vision_in(stamp_of(msg), "corridor")
 
     def on_vision_status(self, msg: DiagnosticArray) -> None:
@@ -179,6 +186,8 @@ class DynamicsNode(Node):
             self.stopped()
         elif event is Event.VISION_INSTANT:
             self.publish_status()
+            if self.fused:
+                self.publish_navigation_corridor()
             if self.fused and self.count_publishers(contract.VP_STATUS) > 0:
                 self.lockstep.expect_vision()
             if self.lockstep.phase is Phase.HOLDING:
@@ -233,6 +242,14 @@ class DynamicsNode(Node):
 
     # --- publishing -----------------------------------------------------------------------------
 
+
+    def publish_navigation_corridor(self) -> None:
+        """The filter's corridor pose at t_k, in the corridor the vision last saw (before t_k's vision)."""
+        nav = self.sim.navigation.filter
+        x = nav.f.x
+        height = (float(x.p[2] + (x.R @ T_BASE_CAM)[2]), float(nav.f.P[2, 2]))
+        self.nav_corridor_pub.publish(corridor_message(self.sim.t_ns, self.corridor[0],
+                                                       nav.corridor_pose(*self.corridor), height, self.width))
 
     def publish_status(self) -> None:
         fused = None

@@ -7,10 +7,11 @@ are the navigation's own 6x6 blocks (docs/INTERFACES.md, "Odometry estimate and 
 from __future__ import annotations
 
 import numpy as np
-from geometry_msgs.msg import TwistWithCovarianceStamped
+from geometry_msgs.msg import PoseWithCovarianceStamped, TwistWithCovarianceStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, Range
 
+from fisheye_camera import contract
 from fisheye_camera.messages import set_stamp
 from fisheye_camera.mount import BASE_FRAME
 
@@ -73,3 +74,23 @@ def fill_covariances(odom: Odometry, pose: np.ndarray, twist: np.ndarray) -> Non
     """/odom's pose and twist covariances, 6x6 row-major."""
     odom.pose.covariance = pose.reshape(36).tolist()
     odom.twist.covariance = twist.reshape(36).tolist()
+
+
+def corridor_message(t_ns: int, frame: str, pose: tuple[float, float, float, float],
+                     height: tuple[float, float], width: tuple[float, float]) -> PoseWithCovarianceStamped:
+    """The navigation's corridor pose, packed as /vp_attitude/corridor: ``pose`` (lateral offset,
+    variance, end-wall distance, variance), the camera's height and the width (value, variance;
+    NaN and -1: unseen); no opening."""
+    msg = PoseWithCovarianceStamped()
+    set_stamp(msg.header.stamp, t_ns)
+    msg.header.frame_id = frame
+    lateral, lateral_var, end, end_var = pose
+    p, q = msg.pose.pose.position, msg.pose.pose.orientation
+    p.x, p.y, p.z = float(end), float(lateral), float(height[0])
+    q.x, q.y, q.z, q.w = float("nan"), 0.0, float(width[0]), 0.0
+    cov = [0.0] * 36
+    cov[contract.CORRIDOR_END], cov[contract.CORRIDOR_LATERAL] = float(end_var), float(lateral_var)
+    cov[contract.CORRIDOR_HEIGHT], cov[contract.CORRIDOR_WIDTH] = float(height[1]), float(width[1])
+    cov[contract.CORRIDOR_OPENING] = cov[contract.CORRIDOR_OPENING_SIDE] = -1.0
+    msg.pose.covariance = cov
+    return msg

@@ -1,6 +1,7 @@
 """The fused navigation's ESKF without ROS: yaw held by the vision, bias convergence, the gate,
 delayed fusion at a measurement's stamp, and the consistency (NEES) of a straight flight."""
 import math
+from dataclasses import replace
 
 import numpy as np
 
@@ -15,7 +16,7 @@ from quad_dynamics.state import EULER, N_STATE, POSITION, YAW, Y
 
 V = load_vehicle()
 MEMS = load_profile("mems")
-SETTINGS = load_fusion()
+SETTINGS = replace(load_fusion(), vision_attitude_scale=1.0, vision_corridor_scale=1.0)  # exact synthetic covariances
 DT = 0.001
 T_CAM = (0.0, 0.0, -0.10)
 REST = [1.0, 0.0, 1.5, 0.3] + [0.0] * (N_STATE - 4)

@@ -22,7 +22,7 @@ from setpoint_planner.planner import CorridorFix, CorridorPlanner, Phase, Planne
 from setpoint_planner.safety import SafePlanner, SafetyParams
 
 SOURCES = {"heading_source": ("vision", "odometry"), "lateral_source": ("vision", "odometry"),
-           "turn_trigger": ("vision", "range")}
+           "turn_trigger": ("vision", "range"), "corridor_source": ("vision", "navigation")}
 
 
 def quaternion_matrix(q) -> np.ndarray:
@@ -79,7 +79,8 @@ class PlannerNode(Node):
         self.create_subscription(Odometry, contract.ODOM, self.on_odom, QOS, raw=True)
         self.create_subscription(Range, contract.RANGE_FRONT, self.on_range, QOS, raw=True)
         self.create_subscription(PoseStamped, contract.VP_POSE, self.on_pose, QOS)
-        self.create_subscription(PoseWithCovarianceStamped, contract.VP_CORRIDOR, self.on_corridor, QOS)
+        corridor_topic = contract.NAV_CORRIDOR if p["corridor_source"] == "navigation" else contract.VP_CORRIDOR
+        self.create_subscription(PoseWithCovarianceStamped, corridor_topic, self.on_corridor, QOS)
         self.create_subscription(DiagnosticArray, contract.VP_STATUS, self.on_status, QOS)
         self.create_subscription(DiagnosticArray, contract.DIAGNOSTICS, self.on_diagnostics, QOS)
         self.get_logger().info(
