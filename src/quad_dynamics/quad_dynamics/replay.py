@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from fisheye_camera import contract
+from fisheye_camera.mount import T_BASE_CAM
 
 from .bag_streams import NavigationLog, OdomRecord, read_navigation
 from .fusion import NavigationFilter, start_filter
@@ -34,7 +35,7 @@ from .navigation_errors import navigation_errors
 from .params import FusionSettings, InertialSensors, load_fusion, load_profile, load_vehicle, node_defaults
 from .state import EULER, POSITION
 
-T_CAM = (0.0, 0.0, -0.10)
+T_CAM = tuple(float(v) for v in T_BASE_CAM)
 
 
 def record(nav: NavigationFilter) -> OdomRecord:

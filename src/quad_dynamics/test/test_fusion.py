@@ -109,30 +109,51 @@ def test_a_late_measurement_is_fused_at_its_stamp_exactly_as_one_on_time():
     np.testing.assert_allclose(late.filter.state(), on_time.filter.state(), rtol=1e-9, atol=1e-12)
 
 
-def test_the_nees_of_a_straight_flight_with_the_vision_lies_inside_its_bounds():
-    """Along the first corridor at 0.5 m/s with the vision every second (attitude 0.06 deg,
-    lateral offset 3 mm): the yaw's and the lateral position's NEES inside the 95 % chi-square
-    bounds (one degree of freedom) at >= 90 % of the vision instants, their means near 1."""
+def straight_flight(seconds: int, gap: tuple[int, int] = (0, 0), seed: int = 7):
+    """Along the first corridor at 0.5 m/s, the vision every second (attitude 0.06 deg, lateral
+    offset 3 mm) but in the gap [start, end) s. Per second: (yaw error, yaw variance, y error,
+    y variance) of the filter before that second's vision, and the filter."""
     sim = QuadrotorSim(V, load_gains("improved"), start=(1.0, 0.0, 1.5, 0.0), dt_s=DT, profile=MEMS,
-                       filter_gains=load_filter(), fusion=options(), seed=7)
+                       filter_gains=load_filter(), fusion=options(), seed=seed)
     rng = np.random.default_rng(1)
-    nees_yaw, nees_y = [], []
-    for k in range(1, 31):
+    rows = []
+    for k in range(1, seconds + 1):
         sim.set_setpoint(1.0 + 0.5 * k, 0.0, 1.5, 0.0)
         sim.step(1000)
         truth, nav = sim.state, sim.navigation.filter
         est, pose, _ = nav.odometry()
         e_yaw = log_so3(rotation_world_base(*truth[EULER]) @ nav.f.x.R.T)[2]
-        nees_yaw.append(e_yaw**2 / pose[5, 5])
-        nees_y.append((truth[Y] - est[Y]) ** 2 / pose[1, 1])
+        rows.append((e_yaw, pose[5, 5], truth[Y] - est[Y], pose[1, 1]))
+        if gap[0] <= k < gap[1]:
+            continue
         cam = np.asarray(truth[POSITION]) + rotation_world_base(*truth[EULER]) @ np.asarray(T_CAM)
         sigma_att, sigma_lat = math.radians(0.06), 0.003
         sim.navigation.vision(attitude_seen(sim.t_ns, truth, sigma_att, rng))
         sim.navigation.vision(VisionCorridor(sim.t_ns, REFERENCE_CORRIDOR, (1.0, 0.0),
                                              cam[1] + rng.normal(0.0, sigma_lat), sigma_lat**2, math.nan, -1.0))
-    for nees in (nees_yaw, nees_y):
-        inside = np.mean(np.asarray(nees[2:]) <= CHI2_1_95)
-        assert inside >= 0.9
-        assert 0.2 < np.mean(nees[2:]) < 2.0
+    return np.array(rows), sim
+
+
+def test_the_nees_of_a_straight_flight_with_the_vision_lies_inside_its_bounds():
+    """The yaw's and the lateral position's NEES inside the 95 % chi-square bounds (one degree of
+    freedom) at >= 90 % of the vision instants, their means near 1."""
+    rows, sim = straight_flight(30)
+    for nees in (rows[2:, 0] ** 2 / rows[2:, 1], rows[2:, 2] ** 2 / rows[2:, 3]):
+        assert np.mean(nees <= CHI2_1_95) >= 0.9
+        assert 0.2 < np.mean(nees) < 2.0
     assert sim.navigation.filter.counters["lateral_accepted"] >= 28
     assert abs(sim.state[Y]) < 0.03
+
+
+def test_a_ten_second_vision_outage_grows_the_covariance_and_the_filter_recovers():
+    """No vision from 10 to 20 s: the sigmas grow through the gap, the first frame after it is
+    fused, and 5 s after it the errors are back within twice their RMS of the 5 s before."""
+    rows, sim = straight_flight(30, gap=(10, 20))
+    sd_yaw, sd_y = np.sqrt(rows[:, 1]), np.sqrt(rows[:, 3])
+    assert sd_yaw[19] > 1.5 * sd_yaw[9] and sd_y[19] > 2.0 * sd_y[9]
+    log = sim.navigation.filter.vision_log
+    assert [(k, ok) for t, k, ok in log if t == 20 * 10**9] == [("attitude", True), ("lateral", True)]
+    before = rows[4:9]
+    after = rows[24]
+    assert abs(after[0]) <= 2.0 * np.sqrt(np.mean(before[:, 0] ** 2))
+    assert abs(after[2]) <= 2.0 * np.sqrt(np.mean(before[:, 2] ** 2))
