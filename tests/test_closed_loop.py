@@ -37,7 +37,7 @@ def flight(ros, tmp_path):
     return fly(ros, tmp_path, "test_turn")
 
 
-def fly(ros, tmp_path, scene: str, **dynamics_params) -> tuple:
+def fly(ros, tmp_path, scene: str, dynamics_params: dict | None = None, planner_params: dict | None = None) -> tuple:
     """Fly `scene` at 320x240 until the mission completes (or 120 s of wall time). The range
     sensor is off: with range_max_m 0.1 m every /range/front reading is +inf."""
     ctx, executor, nodes = ros
@@ -48,11 +48,11 @@ def fly(ros, tmp_path, scene: str, **dynamics_params) -> tuple:
     for topic, msgtype in CONTRACT_TOPICS.items():
         counter.create_subscription(message_class(msgtype), topic, lambda _, t=topic: seen.update([t]), QOS, raw=True)
     recorder = RecorderNode(context=ctx, parameter_overrides=[SIM, *params(bag_path=str(tmp_path / "run"))])
-    planner = PlannerNode(context=ctx, parameter_overrides=[SIM, *params(scene=scene)])
+    planner = PlannerNode(context=ctx, parameter_overrides=[SIM, *params(scene=scene, **(planner_params or {}))])
     vision = VpAttitudeNode(context=ctx, parameter_overrides=[SIM])
     render = RenderNode(context=ctx, parameter_overrides=[SIM, *params(scene=scene, width=320, height=240)])
     dynamics = DynamicsNode(context=ctx, parameter_overrides=params(scene=scene, startup_settle_s=0.5,
-                                                                      range_max_m=0.1, **dynamics_params))
+                                                                      range_max_m=0.1, **(dynamics_params or {})))
     for node in (counter, recorder, planner, vision, render, dynamics):
         executor.add_node(node)
         nodes.append(node)
@@ -122,10 +122,12 @@ def test_flies_the_furnished_turn_at_low_resolution(ros, tmp_path):
 
 
 def test_flies_the_turn_on_the_fused_navigation_and_replays_it_bit_for_bit(ros, tmp_path):
-    """navigation fused at 320x240: the filter takes every accepted frame's attitude and corridor
-    pose (the hold waits for them), /odom's yaw stays within 0.3 deg of the truth, the vehicle
-    within 0.1 m of the centre line, and the replay tool reproduces the recorded /odom exactly."""
-    planner, dynamics, _, bag = fly(ros, tmp_path, "test_turn", navigation="fused")
+    """navigation fused at 320x240, the planner on the navigation's corridor pose: the filter takes
+    every accepted frame's attitude and corridor pose (the hold waits for them), /odom's yaw stays
+    within 0.3 deg of the truth, the vehicle within 0.12 m of the centre line, and the replay tool
+    reproduces the recorded /odom exactly."""
+    planner, dynamics, _, bag = fly(ros, tmp_path, "test_turn", {"navigation": "fused"},
+                                    {"corridor_source": "navigation"})
     assert not dynamics.crashed
     assert planner.planner.phase is Phase.COMPLETE and planner.planner.turn_position is not None
     c = dynamics.sim.navigation.filter.counters
@@ -137,7 +139,8 @@ def test_flies_the_turn_on_the_fused_navigation_and_replays_it_bit_for_bit(ros, 
     log = read_navigation(bag)
     errors = navigation_errors(log)
     assert max(abs(errors.yaw_deg)) < 0.3
-    assert max(load_scene("test_turn").lateral_deviation(read_run(bag).position[:, :2])) < 0.1
+    assert max(load_scene("test_turn").lateral_deviation(read_run(bag).position[:, :2])) < 0.12
+    assert planner.planner.counters.corridor_fixes >= 0.8 * accepted  # the navigation's pose: every frame
     settings, spec, latency = flight_settings(log)
     odom = replay(log, settings, spec, latency, dynamics.sim.vehicle.g).odom
     assert len(odom) == len(log.odom) and all(odom[t].same(log.odom[t]) for t in log.odom)
