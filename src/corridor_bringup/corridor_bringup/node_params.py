@@ -120,12 +120,19 @@ def _render(values: dict[str, object], vision_period_s: float) -> None:
 
 
 def _dynamics(values: dict[str, object], vision_period_s: float) -> None:
-    from quad_dynamics.params import load_gains, load_profile, load_vehicle
+    from quad_dynamics.params import InertialSensors, load_gains, load_profile, load_vehicle
 
     vehicle = str(values["vehicle_file"])
     load_vehicle(vehicle)
     load_gains(str(values["gains"]), vehicle)
-    load_profile(str(values["noise_profile"]), vehicle)
+    profile = load_profile(str(values["noise_profile"]), vehicle)
+    if values["navigation"] not in ("inertial", "fused"):
+        raise ValueError(f"navigation must be inertial or fused, not {values['navigation']!r}")
+    if values["navigation"] == "fused" and not isinstance(profile, InertialSensors):
+        raise ValueError(f"navigation fused needs an inertial noise profile (its sensors), "
+                         f"not {values['noise_profile']!r}")
+    if values["vision_latency_s"] < 0.0:
+        raise ValueError("vision_latency_s must be >= 0")
     step, odom, clock, vision = (round(x * 1e9) for x in (values["physics_dt_s"], 1.0 / values["odom_rate_hz"],
                                                           1.0 / values["clock_rate_hz"], vision_period_s))
     if odom % step or vision % odom or clock % odom:

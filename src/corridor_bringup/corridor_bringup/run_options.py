@@ -95,6 +95,14 @@ def check_params(params: dict[str, dict[str, str]], vision_period_s: float) -> d
                    for exe, pkg in (*NODES, FOXGLOVE)}
     except ValueError as exc:
         raise UsageError(str(exc)) from None
+
+    def value(exe: str, package: str, name: str) -> str:
+        return str(checked[exe].get(name, node_params.declared(exe, package)[name]))
+
+    if (value("planner_node", "setpoint_planner", "corridor_source") == "navigation"
+            and value("dynamics_node", "quad_dynamics", "navigation") != "fused"):
+        raise UsageError("planner_node:corridor_source:=navigation needs dynamics_node:navigation:=fused "
+                         "(only the fused navigation publishes /navigation/corridor)")
     return {exe: values for exe, values in checked.items() if values}
 
 

@@ -53,6 +53,10 @@ def test_resolution_parses(text, size):
     (["--lens", "fisheye9000"], "--lens: lens 'fisheye9000' is neither"),
     (["--lens", "t265", "--resolution", "640x480"], "the lens t265 images 848x800"),
     (["--sensor", "noisy"], "--sensor: sensor 'noisy' is neither"),
+    (["--param", "dynamics_node:navigation:=ekf"], "navigation must be inertial or fused, not 'ekf'"),
+    (["--param", "dynamics_node:navigation:=fused", "--param", "dynamics_node:noise_profile:=ideal"],
+     "navigation fused needs an inertial noise profile"),
+    (["--param", "planner_node:corridor_source:=navigation"], "needs dynamics_node:navigation:=fused"),
 ])
 def test_bad_values_are_one_line_usage_errors(argv, fragment):
     with pytest.raises(UsageError) as info:
@@ -67,6 +71,12 @@ def test_a_bad_scene_file_is_one_line(tmp_path):
     with pytest.raises(UsageError) as info:
         parse(BASE + ["--scene", str(bad)])
     assert "not valid YAML" in str(info.value) and "\n" not in str(info.value)
+
+
+def test_the_planner_on_the_navigations_corridor_pose_with_the_fused_navigation_is_accepted():
+    opts = parse(BASE + ["--param", "planner_node:corridor_source:=navigation",
+                         "--param", "dynamics_node:navigation:=fused"])
+    assert opts.params["planner_node"] == {"corridor_source": "navigation"}
 
 
 def test_params_are_grouped_by_node():
