@@ -54,6 +54,23 @@ def log_so3(R: np.ndarray) -> np.ndarray:
     return 0.5 * v if a < 1e-9 else v * (a / (2.0 * math.sin(a)))
 
 
+def inverse(S: np.ndarray) -> np.ndarray:
+    """The inverse of a small symmetric positive-definite matrix: 1x1 to 3x3 in closed form (the
+    update's innovation covariance; numpy's general solver costs more than the filter's period)."""
+    n = S.shape[0]
+    if n == 1:
+        return 1.0 / S
+    if n == 2:
+        a, b, d = S[0, 0], S[0, 1], S[1, 1]
+        return np.array([[d, -b], [-b, a]]) / (a * d - b * b)
+    if n == 3:
+        a, b, c, d, e, f = S[0, 0], S[0, 1], S[0, 2], S[1, 1], S[1, 2], S[2, 2]
+        A, B, C = d * f - e * e, c * e - b * f, b * e - c * d
+        det = a * A + b * B + c * C
+        return np.array([[A, B, C], [B, a * f - c * c, b * c - a * e], [C, b * c - a * e, a * d - b * b]]) / det
+    return np.linalg.inv(S)
+
+
 @dataclass(frozen=True)
 class ProcessNoise:
     """Continuous-time densities of the random inputs: white noise of the IMU, random walks of
@@ -177,7 +194,7 @@ class ErrorStateFilter:
             return outcomes
         if len(keep) < len(r):
             r, PHt, S = r[keep], PHt[:, keep], S[np.ix_(keep, keep)]
-        K = np.linalg.solve(S, PHt.T).T
+        K = PHt @ inverse(S)
         P = self.P - K @ PHt.T  # (I - K H) P, symmetrised
         self.P = 0.5 * (P + P.T)
         self.inject(K @ r)

@@ -5,7 +5,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from quad_dynamics.eskf import BG, exp_so3, log_so3
+from quad_dynamics.eskf import BG, exp_so3, inverse, log_so3
 from quad_dynamics.flight_computer import FusedNavigation, FusionOptions
 from quad_dynamics.fusion import REFERENCE_CORRIDOR, VisionAttitude, VisionCorridor
 from quad_dynamics.imu import Sensors
@@ -157,3 +157,11 @@ def test_a_ten_second_vision_outage_grows_the_covariance_and_the_filter_recovers
     after = rows[24]
     assert abs(after[0]) <= 2.0 * np.sqrt(np.mean(before[:, 0] ** 2))
     assert abs(after[2]) <= 2.0 * np.sqrt(np.mean(before[:, 2] ** 2))
+
+
+def test_the_closed_form_inverse_matches_numpy_on_the_updates_sizes():
+    rng = np.random.default_rng(0)
+    for n in (1, 2, 3, 5):
+        A = rng.standard_normal((n, n))
+        S = A @ A.T + n * np.eye(n)
+        np.testing.assert_allclose(inverse(S), np.linalg.inv(S), rtol=1e-12, atol=1e-14)
