@@ -4,12 +4,14 @@ import math
 from dataclasses import replace
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from quad_dynamics.eskf import BG, exp_so3, inverse, log_so3
-from quad_dynamics.flight_computer import FusedNavigation, FusionOptions
+from quad_dynamics.flight_computer import FusedNavigation, FusionOptions, quaternion_of
 from quad_dynamics.fusion import REFERENCE_CORRIDOR, VisionAttitude, VisionCorridor
 from quad_dynamics.imu import Sensors
 from quad_dynamics.model import rotation_world_base
+from quad_dynamics.navigation import rotation_of
 from quad_dynamics.params import load_filter, load_fusion, load_gains, load_profile, load_vehicle
 from quad_dynamics.sim import QuadrotorSim
 from quad_dynamics.state import EULER, N_STATE, POSITION, YAW, Y
@@ -165,3 +167,11 @@ def test_the_closed_form_inverse_matches_numpy_on_the_updates_sizes():
         A = rng.standard_normal((n, n))
         S = A @ A.T + n * np.eye(n)
         np.testing.assert_allclose(inverse(S), np.linalg.inv(S), rtol=1e-12, atol=1e-14)
+
+
+def test_quaternion_of_inverts_rotation_of_in_every_branch():
+    turns = [Rotation.from_rotvec([0.0, 0.0, 0.0]), Rotation.from_rotvec([3.1, 0.0, 0.0]),
+             Rotation.from_rotvec([0.0, 3.1, 0.0]), Rotation.from_rotvec([0.0, 0.0, 3.1])]
+    for rot in turns + list(Rotation.random(20, random_state=3)):
+        R = rot.as_matrix()
+        np.testing.assert_allclose(np.reshape(rotation_of(quaternion_of(R)), (3, 3)), R, atol=1e-12)
