@@ -90,9 +90,11 @@ def _child(pid: int, name: str) -> int | None:
 
 
 def test_a_hung_renderer_times_out_is_killed_and_listed_and_its_povray_sleeps(tmp_path):
+    # 3 s per timed-out hold: the run (about ten holds to the failsafe's landing) outlasts the wait
+    # for POV-Ray to end its frame (with 0.5 s, a loaded machine ended the run, and POV-Ray, first)
     env = sim_env(tmp_path)
     proc = subprocess.Popen([SIM, *SMALL, "--duration", "8", "--out", str(tmp_path / "bags"), "--name", "hung",
-                             "--param", "dynamics_node:lockstep_timeout_s:=0.5"],
+                             "--param", "dynamics_node:lockstep_timeout_s:=3.0"],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env)
     try:
         pid = int(wait_for_line(proc, r"started render_node \(pid (\d+)\)", 120)[1])
