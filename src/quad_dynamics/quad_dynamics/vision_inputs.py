@@ -11,6 +11,7 @@ import math
 import numpy as np
 
 from fisheye_camera import contract
+from fisheye_camera.messages import stamp_ns
 from fisheye_camera.mount import R_BASE_CAM
 
 from .fusion import VisionAttitude, VisionCorridor
@@ -19,8 +20,8 @@ from .navigation import rotation_of
 
 
 def stamp_of(msg) -> int:
-    s = msg.header.stamp
-    return contract.to_ns(s.sec, s.nanosec)
+    """A message's header stamp as integer nanoseconds."""
+    return stamp_ns(msg.header.stamp)
 
 
 def vision_attitude(msg, R_base_cam: np.ndarray = R_BASE_CAM) -> VisionAttitude:
