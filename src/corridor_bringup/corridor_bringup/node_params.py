@@ -120,14 +120,14 @@ def _render(values: dict[str, object], vision_period_s: float) -> None:
 
 
 def _dynamics(values: dict[str, object], vision_period_s: float) -> None:
-    from quad_dynamics.params import InertialSensors, load_gains, load_profile, load_vehicle
+    from quad_dynamics.params import NAVIGATIONS, InertialSensors, load_gains, load_profile, load_vehicle
 
     vehicle = str(values["vehicle_file"])
     load_vehicle(vehicle)
     load_gains(str(values["gains"]), vehicle)
     profile = load_profile(str(values["noise_profile"]), vehicle)
-    if values["navigation"] not in ("inertial", "fused"):
-        raise ValueError(f"navigation must be inertial or fused, not {values['navigation']!r}")
+    if values["navigation"] not in NAVIGATIONS:
+        raise ValueError(f"navigation must be {' or '.join(NAVIGATIONS)}, not {values['navigation']!r}")
     if values["navigation"] == "fused" and not isinstance(profile, InertialSensors):
         raise ValueError(f"navigation fused needs an inertial noise profile (its sensors), "
                          f"not {values['noise_profile']!r}")

@@ -18,9 +18,9 @@ import numpy as np
 from .fusion import NavigationFilter, VisionAttitude, VisionCorridor, start_filter
 from .imu import PeriodSample, Sensors
 from .model import quaternion
-from .navigation import rotation_of
+from .navigation import level_at_rest, rotation_of
 from .params import FusionSettings
-from .state import EULER, PITCH, POSITION, ROLL, YAW, P, Q, R
+from .state import EULER, POSITION, YAW, P, Q, R
 
 
 @dataclass(frozen=True)
@@ -32,16 +32,6 @@ class FusionOptions:
     period_steps: int
     latency_ns: int
     t_cam: tuple[float, float, float]
-
-
-def level_at_rest(start, sensors: Sensors, g: float) -> list[float]:
-    """The start state with roll and pitch where levelling at rest puts them: the accelerometer's
-    bias read as a tilt."""
-    ax, ay, az = sensors.accel_bias
-    est = list(start)
-    est[PITCH] = start[PITCH] + math.atan2(-ax, math.hypot(ay, g + az))
-    est[ROLL] = start[ROLL] + math.atan2(ay, g + az)
-    return est
 
 
 def quaternion_of(R: np.ndarray) -> tuple[float, float, float, float]:
@@ -136,5 +126,4 @@ class FusedNavigation:
 
     def covariances(self) -> tuple[np.ndarray, np.ndarray]:
         """(pose, twist) 6x6 covariances of /odom: the filter's own (fusion.NavigationFilter.odometry)."""
-        _, pose, twist = self.filter.odometry()
-        return pose, twist
+        return self.filter.covariances()

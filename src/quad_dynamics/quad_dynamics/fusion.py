@@ -256,15 +256,17 @@ class NavigationFilter:
     def odometry(self) -> tuple[list[float], np.ndarray, np.ndarray]:
         """(state list of state.py, pose covariance 6x6 in ROS order x y z roll pitch yaw about the
         world's axes, twist covariance 6x6 in base_link) at the filter's time."""
-        x, P = self.f.x, self.f.P
-        R = x.R
-        state = self.state()
+        return (self.state(), *self.covariances())
+
+    def covariances(self) -> tuple[np.ndarray, np.ndarray]:
+        """(pose, twist) covariances of ``odometry``."""
+        R, P = self.f.x.R, self.f.P
         idx = np.r_[0:3, 6:9]
         pose = P[np.ix_(idx, idx)]
         twist = np.zeros((6, 6))
         twist[:3, :3] = R.T @ P[V_, V_] @ R
         twist[3:, 3:] = P[BG, BG] + np.eye(3) * self.spec.gyro_noise_density**2 / self.dt
-        return state, pose, twist
+        return pose, twist
 
     def state(self) -> list[float]:
         """The nominal state as a state.py list (rates: the last gyro mean less its bias; yaw

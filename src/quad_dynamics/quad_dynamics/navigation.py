@@ -87,12 +87,21 @@ def settled_at_rest(start, sensors: Sensors, gains: FilterGains, g: float) -> li
     """The estimate of a filter left long enough at rest, level, at the state ``start``: pitch and
     roll where the accelerometer bias puts gravity, offset by the x/y gyro bias over the tilt
     gain (ki = 0)."""
-    ax, ay, az = sensors.accel_bias
     bx, by, _ = sensors.gyro_bias
     k = tilt_gain(gains, g)
+    est = level_at_rest(start, sensors, g)
+    est[PITCH] += by / k
+    est[ROLL] += bx / k
+    return est
+
+
+def level_at_rest(start, sensors: Sensors, g: float) -> list[float]:
+    """The start state with roll and pitch where levelling at rest puts them: the accelerometer's
+    bias read as a tilt."""
+    ax, ay, az = sensors.accel_bias
     est = list(start)
-    est[PITCH] = start[PITCH] + math.atan2(-ax, math.hypot(ay, g + az)) + by / k
-    est[ROLL] = start[ROLL] + math.atan2(ay, g + az) + bx / k
+    est[PITCH] = start[PITCH] + math.atan2(-ax, math.hypot(ay, g + az))
+    est[ROLL] = start[ROLL] + math.atan2(ay, g + az)
     return est
 
 

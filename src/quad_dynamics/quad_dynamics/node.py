@@ -33,7 +33,7 @@ from quad_dynamics.flight_computer import FusedNavigation, FusionOptions
 from quad_dynamics.fusion import REFERENCE_CORRIDOR
 from quad_dynamics.lockstep import STOP_MAX_SIM_TIME, Event, Lockstep, Phase, Schedule, VisionArrivals
 from quad_dynamics.node_messages import corridor_message
-from quad_dynamics.params import load_filter, load_fusion, load_gains, load_profile, load_vehicle
+from quad_dynamics.params import NAVIGATIONS, load_filter, load_fusion, load_gains, load_profile, load_vehicle
 from quad_dynamics.publishing import StatePublisher
 from quad_dynamics.setpoints import setpoint_problem, yaw_of
 from quad_dynamics.sim import Crash, QuadrotorSim, describe_state
@@ -52,8 +52,8 @@ class DynamicsNode(Node):
         p = self.p = declare_from_yaml(self, "quad_dynamics", run=("scene", "vision_period_s"))
         vehicle_file = p["vehicle_file"]
         self.odom_ns = contract.period_ns(1.0 / p["odom_rate_hz"])
-        if p["navigation"] not in ("inertial", "fused"):
-            raise ValueError(f"navigation must be 'inertial' or 'fused', not {p['navigation']!r}")
+        if p["navigation"] not in NAVIGATIONS:
+            raise ValueError(f"navigation must be one of {NAVIGATIONS}, not {p['navigation']!r}")
         fusion = None
         if p["navigation"] == "fused":
             fusion = FusionOptions(load_fusion(vehicle_file), self.odom_ns // round(p["physics_dt_s"] * 1e9),

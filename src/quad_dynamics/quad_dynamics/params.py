@@ -15,6 +15,8 @@ from fisheye_camera.share import read_yaml, share_dir
 PACKAGE = "quad_dynamics"
 NODE_NAME = "dynamics_node"
 DEFAULT_VEHICLE_FILE = "quadrotor.yaml"
+NAVIGATIONS = ("inertial", "fused")
+"""dynamics_node's ``navigation`` values: the profile's own filters, or the fused ESKF (fusion.py)."""
 
 
 @dataclass(frozen=True)
