@@ -132,8 +132,8 @@ def test_flies_the_turn_on_the_fused_navigation_and_replays_it_bit_for_bit(ros, 
     assert planner.planner.phase is Phase.COMPLETE and planner.planner.turn_position is not None
     c = dynamics.sim.navigation.filter.counters
     accepted = planner.planner.counters.accepted
-    # every accepted frame but the last, at the stop instant: no period follows it to fuse it in
-    assert c["attitude_accepted"] + c["attitude_rejected"] == accepted - 1
+    # every accepted frame, the last too: each is fused before its /navigation/corridor goes out
+    assert c["attitude_accepted"] + c["attitude_rejected"] == accepted
     assert c["attitude_accepted"] >= 0.8 * accepted and c["lateral_accepted"] >= 0.5 * accepted
     assert c["landmarks"] >= 2  # the first corridor's end wall, the second's centre line
     log = read_navigation(bag)

@@ -71,10 +71,21 @@ class FusedNavigation:
     def vision(self, m: VisionAttitude | VisionCorridor) -> None:
         self.filter.vision(m)
 
-    def estimate(self, s, omega) -> list[float]:
-        """One sensor sample of the true state s, one predictor step, and the filter at the period's end."""
+    def fuse_due_vision(self) -> None:
+        """At a period's end (a vision instant's hold): fuse the vision now due, as the next
+        period would first, and put the predictor on the result."""
         if self._i == 0 and self.filter.pending and self.filter.apply_due():
             self._reset()
+
+    def corridor_pose(self, corridor: str, direction: tuple[float, float], camera: np.ndarray):
+        """With the vision due now fused: the filter's corridor pose measured from ``camera``
+        (fusion.NavigationFilter.corridor_pose), and the camera's height with its variance."""
+        self.fuse_due_vision()
+        return self.filter.corridor_pose(corridor, direction, camera), (float(camera[2]), float(self.filter.f.P[2, 2]))
+
+    def estimate(self, s, omega) -> list[float]:
+        """One sensor sample of the true state s, one predictor step, and the filter at the period's end."""
+        self.fuse_due_vision()
         gyro, accel, _, _ = self.sensors.sample(s, (s[P], s[Q], s[R]), self._force(s, omega))
         self._predict(gyro, accel)
         self._i += 1

@@ -236,11 +236,20 @@ class NavigationFilter:
             h += sign * x.landmarks[i - N_CORE]
         return h, H, J
 
-    def corridor_pose(self, corridor: str, direction: tuple[float, float]) -> tuple[float, float, float, float]:
+    def camera_centre(self) -> np.ndarray:
+        """The camera's centre c = p + R t_cam at the nominal state (world)."""
+        x = self.f.x
+        return x.p + x.R @ self.t_cam
+
+    def corridor_pose(self, corridor: str, direction: tuple[float, float],
+                      camera: np.ndarray | None = None) -> tuple[float, float, float, float]:
         """The filter's own corridor pose in a corridor of its map: (lateral offset, its variance,
         end-wall distance, its variance) of the camera, as the vision's corridor pose defines them;
-        NaN and -1 for what the map does not hold."""
+        NaN and -1 for what the map does not hold. ``camera``: the camera centre to measure from
+        (default the filter's own): the map's landmarks are placed relative to it, so that a pose
+        paired with an earlier /odom places the present map's centre line and end wall."""
         d = np.array([direction[0], direction[1], 0.0])
+        shift = np.zeros(3) if camera is None else np.asarray(camera, dtype=float) - self.camera_centre()
         out = []
         for a, landmark, sign in ((np.array([-d[1], d[0], 0.0]), None if corridor == REFERENCE_CORRIDOR
                                    else f"centre:{corridor}", -1.0), (-d, f"end:{corridor}", 1.0)):
@@ -248,7 +257,7 @@ class NavigationFilter:
                 out += [math.nan, -1.0]
                 continue
             h, H, _ = self._line(a, landmark, sign)
-            out += [h, float(H[0] @ self.f.P @ H[0])]
+            out += [h + float(a @ shift), float(H[0] @ self.f.P @ H[0])]
         return out[0], out[1], out[2], out[3]
 
     # --- what /odom carries --------------------------------------------------------------------

@@ -80,6 +80,7 @@ class DynamicsNode(Node):
         self.arrivals = VisionArrivals()
         self.corridor = (REFERENCE_CORRIDOR, (1.0, 0.0))  # the corridor the vision last saw, and its direction
         self.width = (math.nan, -1.0)                      # and its width, with variance
+        self.corridor_due_ns, self.corridor_camera = None, None  # a /navigation/corridor due: t_k, /odom's camera
         if self.fused:  # before /setpoint's: a wait cycle that has both takes the vision first
             self.nav_corridor_pub = self.create_publisher(PoseWithCovarianceStamped, contract.NAV_CORRIDOR, QOS)
             self.create_subscription(PoseWithCovarianceStamped, contract.VP_POSE_COV, self.on_vision_attitude, QOS)
@@ -145,8 +146,13 @@ class DynamicsNode(Node):
             self.vision_in(stamp_of(msg), "accepted" if accepted else "rejected")
 
     def vision_in(self, t_ns: int, what: str) -> None:
-        """Note a vision message; once all of t_k's are in, the hold may end (lockstep.VisionArrivals)."""
-        if self.arrivals.add(t_ns, what) and self.lockstep.on_vision(t_ns):
+        """Note a vision message; once all of t_k's are in, the navigation's corridor pose goes out and
+        the hold may end (lockstep.VisionArrivals)."""
+        if not self.arrivals.add(t_ns, what):
+            return
+        if t_ns == self.corridor_due_ns:
+            self.publish_navigation_corridor()
+        if self.lockstep.on_vision(t_ns):
             self.hold_timer.cancel()
             self.step_timer.reset()
 
@@ -187,9 +193,7 @@ class DynamicsNode(Node):
         elif event is Event.VISION_INSTANT:
             self.publish_status()
             if self.fused:
-                self.publish_navigation_corridor()
-            if self.fused and self.count_publishers(contract.VP_STATUS) > 0:
-                self.lockstep.expect_vision()
+                self.navigation_instant()
             if self.lockstep.phase is Phase.HOLDING:
                 self.step_timer.cancel()
                 self.hold_timer.reset()
@@ -204,6 +208,8 @@ class DynamicsNode(Node):
             f" (timeout {ls.counters['lockstep_timeouts']}); continuing with the last setpoint")
         self.hold_timer.cancel()
         self.step_timer.reset()
+        if self.corridor_due_ns == held:
+            self.publish_navigation_corridor()
         self.publish_status()
 
     def stopped(self) -> None:
@@ -242,14 +248,21 @@ class DynamicsNode(Node):
 
     # --- publishing -----------------------------------------------------------------------------
 
+    def navigation_instant(self) -> None:
+        """At t_k, note /odom's camera; in a hold with the vision running, await t_k's vision, else publish."""
+        self.corridor_camera = self.sim.navigation.filter.camera_centre()
+        self.corridor_due_ns = self.sim.t_ns
+        if self.lockstep.phase is Phase.HOLDING and self.count_publishers(contract.VP_STATUS) > 0:
+            self.lockstep.expect_vision()
+        else:
+            self.publish_navigation_corridor()
 
     def publish_navigation_corridor(self) -> None:
-        """The filter's corridor pose at t_k, in the corridor the vision last saw (before t_k's vision)."""
-        nav = self.sim.navigation.filter
-        x = nav.f.x
-        height = (float(x.p[2] + (x.R @ T_BASE_CAM)[2]), float(nav.f.P[2, 2]))
-        self.nav_corridor_pub.publish(corridor_message(self.sim.t_ns, self.corridor[0],
-                                                       nav.corridor_pose(*self.corridor), height, self.width))
+        """The filter's corridor pose at t_k with every vision measurement due by then fused, in the
+        corridor the vision last saw, from /odom's camera centre at t_k (docs/INTERFACES.md)."""
+        self.corridor_due_ns = None
+        pose, height = self.sim.navigation.corridor_pose(*self.corridor, self.corridor_camera)
+        self.nav_corridor_pub.publish(corridor_message(self.sim.t_ns, self.corridor[0], pose, height, self.width))
 
     def publish_status(self) -> None:
         fused = None

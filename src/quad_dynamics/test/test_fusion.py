@@ -175,3 +175,28 @@ def test_quaternion_of_inverts_rotation_of_in_every_branch():
     for rot in turns + list(Rotation.random(20, random_state=3)):
         R = rot.as_matrix()
         np.testing.assert_allclose(np.reshape(rotation_of(quaternion_of(R)), (3, 3)), R, atol=1e-12)
+
+
+def test_the_corridor_pose_from_an_earlier_camera_places_the_updated_map():
+    """A corridor pose fused at t_k moves the vehicle and the map: measured from the camera before
+    that fusion, the filter's corridor pose puts the end wall where the updated map has it."""
+    nav = at_rest(seed=3)
+    for _ in range(1000):
+        nav.estimate(REST, None)
+    end = 5.0
+    nav.vision(VisionCorridor(nav.filter.t_ns, REFERENCE_CORRIDOR, (1.0, 0.0), math.nan, -1.0, end, 0.05**2))
+    nav.fuse_due_vision()  # the end wall enters the map
+    for _ in range(1000):
+        nav.estimate(REST, None)
+    before = nav.filter.camera_centre()
+    nav.vision(VisionCorridor(nav.filter.t_ns, REFERENCE_CORRIDOR, (1.0, 0.0), 0.04, 0.01**2, end - 0.1, 0.01**2))
+    (lateral, _, ahead, _), height = nav.corridor_pose(REFERENCE_CORRIDOR, (1.0, 0.0), before)
+    after = nav.filter.camera_centre()
+    assert nav.filter.counters["end_wall_accepted"] == 1 and nav.filter.counters["lateral_accepted"] == 1
+    wall = nav.filter.landmarks()[f"end:{REFERENCE_CORRIDOR}"]
+    assert abs(before[0] - after[0]) > 0.01  # the fusion moved the vehicle
+    assert abs(before[0] + ahead - wall) < 1e-12
+    assert abs(lateral - before[1]) < 1e-12  # the first centre line is the world's x axis
+    assert height[0] == before[2]
+    own = nav.filter.corridor_pose(REFERENCE_CORRIDOR, (1.0, 0.0))
+    assert abs(own[2] - (wall - after[0])) < 1e-12
