@@ -13,69 +13,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from enum import Enum
 
 import numpy as np
 
+from .records import CorridorFix, Phase, PlannerCounters, PlannerParams, Setpoint
 
-class Phase(Enum):
-    """Where the mission stands."""
-
-    FIRST_CORRIDOR = "first_corridor"
-    LAST_CORRIDOR = "last_corridor"
-    COMPLETE = "complete"
-    LANDING = "landing"  # the vision-loss failsafe (safety.py): the planner core never enters it
-
-
-@dataclass(frozen=True)
-class PlannerParams:
-    """Planner settings (defaults in config/planner_node.yaml)."""
-
-    step_m: float            # s of eq. 4.2: advance per vision update, metres
-    altitude_m: float        # held altitude z*, metres
-    turn_distance_m: float   # front range below which the turn is taken, metres
-    stop_distance_m: float   # front range below which the mission ends (last corridor), metres
-    turn: str | None         # 'left' | 'right' | None, from the scene file
-    turn_offset_m: float     # distance from the end wall to the next corridor's centre line (half the width)
-    align_deg: float         # after the turn, advance (and trust the front range) once the yaw is this close
-    heading_source: str      # 'vision' (eq. 4.1) | 'odometry' (the odometry frame's own axes)
-    lateral_source: str      # 'vision' (centre line from the corridor pose) | 'odometry' (no lateral correction)
-    turn_trigger: str        # 'vision' (end-wall distance of the corridor pose) | 'range' (front range sensor)
-    centre_jump_m: float     # a corridor pose moving the known centre line by more than this is an outlier
-    drift_lead: float        # vision updates ahead the measured centre line is carried along its drift
-    end_wall_range_m: float  # an end wall sighted farther than this places it but counts no sighting
-
-
-@dataclass(frozen=True)
-class CorridorFix:
-    """One frame's corridor pose (vp_attitude): metres, None where unseen."""
-
-    along: np.ndarray        # C's x, the corridor axis it was measured along, in the building's frame
-    lateral_m: float | None  # camera's offset from the centre line, + to the left of `along`
-    end_m: float | None      # distance ahead to the end wall
-    camera_offset: np.ndarray  # camera minus base_link position, odometry frame (the pose is the camera's)
-    width_m: float | None = None  # the corridor's width the vision tracks
-
-
-@dataclass(frozen=True)
-class Setpoint:
-    """Position target in world and yaw target, radians."""
-
-    position: np.ndarray
-    yaw: float
-
-
-@dataclass
-class PlannerCounters:
-    """What happened so far (reported on /diagnostics)."""
-
-    updates: int = 0
-    accepted: int = 0
-    fallbacks: int = 0
-    held_without_vision: int = 0
-    corridor_fixes: int = 0        # frames whose corridor pose placed the centre line or the end wall
-    corridor_dead_reckoned: int = 0  # frames that reused the last corridor pose (none usable)
-    corridor_outliers: int = 0     # corridor poses whose centre line jumped by more than centre_jump_m
+__all__ = ["CorridorFix", "CorridorPlanner", "Phase", "PlannerParams", "Setpoint", "advance_step",
+           "corridor_rotation"]
 
 
 def corridor_rotation(R_world_base: np.ndarray, R_base_cam: np.ndarray, R_cam_world_est: np.ndarray) -> np.ndarray:
@@ -123,6 +67,8 @@ class CorridorPlanner:
     centre_drift: float = 0.0          # its motion along the left axis per vision update (the odometry's drift), m
     centre_update: int = 0             # counters.updates when it was last measured
     outliers_in_row: int = 0
+    turn_centred: bool = False         # the vehicle reached the new corridor's centre line after the turn
+    turn_holds: int = 0                # vision updates since it faced the new corridor, until then
 
     def __post_init__(self) -> None:
         if self.phase is None:
@@ -176,6 +122,8 @@ class CorridorPlanner:
         if not self.aligned:
             self._centre()  # the hold at the turn follows the new corridor's centre line once seen
             return self._current()
+        if self._centring_after_turn(position):
+            return self._current()
         if self.phase is Phase.LAST_CORRIDOR and ahead < self.params.stop_distance_m:
             self.phase = Phase.COMPLETE
             self.setpoint = np.array([position[0], position[1], self.params.altitude_m])
@@ -201,6 +149,23 @@ class CorridorPlanner:
                 ahead = min(self.counters.updates - self.centre_update, 1) + self.params.drift_lead
                 centre = centre + self.centre_drift * ahead * lateral
             self.setpoint -= float(lateral @ (self.setpoint - centre)) * lateral
+
+    def _centring_after_turn(self, position: np.ndarray) -> bool:
+        """With lateral_source 'vision': True while the first advance along the new corridor waits,
+        the setpoint on its centre line, for the vehicle to come within turn_centre_m of it (as a
+        corridor pose placed it), for turn_centre_holds vision updates at most. In the junction the
+        vehicle is on the first corridor's centre line whatever its offset from the new one; moving
+        off along the new corridor from there would cut the corner by that offset."""
+        if self.turn_centred or self.turn_position is None or self.params.lateral_source != "vision":
+            return False
+        self._centre()
+        offset = abs(float(self.axes()[1] @ (position - self.centre_line))) if self.centre_measured else math.inf
+        self.turn_holds += 1
+        if offset <= self.params.turn_centre_m or self.turn_holds > self.params.turn_centre_holds:
+            self.turn_centred = True
+            return False
+        self.counters.turn_centre_holds += 1
+        return True
 
     def _update_heading(self, R_world_base, R_base_cam, R_cam_world_est) -> None:
         """R_world_corridor: eq. 4.1 from an accepted frame (kept through rejected ones), or the

@@ -19,7 +19,8 @@ def params(turn="left", heading="vision", lateral="odometry", trigger="range", d
     return PlannerParams(step_m=1.0, altitude_m=1.5, turn_distance_m=2.5, stop_distance_m=2.5,
                          turn=turn, turn_offset_m=1.2, align_deg=15.0,
                          heading_source=heading, lateral_source=lateral, turn_trigger=trigger,
-                         centre_jump_m=0.5, drift_lead=drift_lead, end_wall_range_m=8.0)
+                         centre_jump_m=0.5, drift_lead=drift_lead, end_wall_range_m=8.0, turn_centre_m=0.02,
+                         turn_centre_holds=3)
 
 
 def perfect_vision(R_world_base):
@@ -278,3 +279,41 @@ def test_centre_line_holds_far_from_the_odometry_origin_under_vision_yaw_noise()
         sp = planner.advance_setpoint(p, np.eye(3), R_BASE_CAM, perfect_vision(np.eye(3)) @ err, 30.0, fix(0.2))
         ys.append(sp.position[1] - np.tan(np.radians(yaw_deg)) * (sp.position[0] - p[0]))
     np.testing.assert_allclose(ys, 0.0, atol=0.01)
+
+
+def turned_planner() -> tuple[CorridorPlanner, np.ndarray]:
+    """A planner past the left turn at x = 38.8 (end wall at x = 40 seen twice), facing the new corridor."""
+    planner = CorridorPlanner(params("left", lateral="vision", trigger="vision"))
+    R = np.eye(3)
+    for x in (35.0, 36.0, 37.6):
+        planner.advance_setpoint(np.array([x, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0, fix(0.0, 40.0 - x))
+    assert planner.phase is Phase.LAST_CORRIDOR
+    return planner, Rotation.from_euler("z", np.pi / 2).as_matrix()
+
+
+def test_after_the_turn_the_advance_waits_until_the_vehicle_is_on_the_new_centre_line():
+    """The new corridor's pose puts the vehicle 0.1 m off its centre line: the setpoint moves onto
+    the line and holds there; once the vehicle is within turn_centre_m (0.02 m) it advances."""
+    planner, R = turned_planner()
+    along = (0.0, 1.0, 0.0)
+    sp = planner.advance_setpoint(np.array([38.7, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0,
+                                  fix(0.1, 29.0, along=along))  # left of +y is -x: the line is at x = 38.8
+    np.testing.assert_allclose(sp.position[:2], [38.8, 0.0], atol=1e-9)
+    assert planner.counters.turn_centre_holds == 1
+    sp = planner.advance_setpoint(np.array([38.79, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0,
+                                  fix(0.01, 29.0, along=along))
+    np.testing.assert_allclose(sp.position[:2], [38.8, 1.0], atol=1e-9)
+    assert planner.counters.turn_centre_holds == 1
+
+
+def test_the_wait_after_the_turn_ends_after_turn_centre_holds_updates():
+    """A vehicle that never comes near the centre line (or a centre line never seen) holds three
+    updates, then advances."""
+    planner, R = turned_planner()
+    ys = []
+    for _ in range(5):
+        sp = planner.advance_setpoint(np.array([38.6, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0,
+                                      fix(0.2, 29.0, along=(0.0, 1.0, 0.0)))
+        ys.append(sp.position[1])
+    assert ys == pytest.approx([0.0, 0.0, 0.0, 1.0, 2.0])
+    assert planner.counters.turn_centre_holds == 3
