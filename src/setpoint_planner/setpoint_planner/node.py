@@ -62,8 +62,8 @@ class PlannerNode(Node):
             stop_distance_m=p["stop_distance_m"], turn=scene.turn, turn_offset_m=scene.width / 2,
             align_deg=p["align_deg"], heading_source=p["heading_source"], lateral_source=p["lateral_source"],
             turn_trigger=p["turn_trigger"], centre_jump_m=p["centre_jump_m"],
-            drift_lead=p["drift_lead"], end_wall_range_m=p["end_wall_range_m"], turn_centre_m=p["turn_centre_m"],
-            turn_centre_holds=p["turn_centre_holds"]))
+            drift_lead=p["drift_lead"], end_wall_range_m=p["end_wall_range_m"], centre_first_m=p["centre_first_m"],
+            centre_first_holds=p["centre_first_holds"]))
         self.safety = SafePlanner(self.planner, SafetyParams(
             wall_margin_m=p["wall_margin_m"], vision_timeout_s=p["vision_timeout_s"],
             landing_rate_mps=p["landing_rate_mps"], max_fallbacks=p["max_fallbacks"]))
@@ -173,7 +173,7 @@ class PlannerNode(Node):
         values = {"phase": phase.value, "updates": c.updates, "accepted": c.accepted,
                   "fallbacks": c.fallbacks, "held_without_vision": c.held_without_vision,
                   "corridor_fixes": c.corridor_fixes, "corridor_dead_reckoned": c.corridor_dead_reckoned,
-                  "corridor_outliers": c.corridor_outliers, "turn_centre_holds": c.turn_centre_holds,
+                  "corridor_outliers": c.corridor_outliers, "holds_centring": c.holds_centring,
                   "turn_position": "" if turn is None else " ".join(f"{v:.3f}" for v in turn),
                   "heading_source": pp.heading_source, "lateral_source": pp.lateral_source,
                   "turn_trigger": pp.turn_trigger, "turn_distance_m": pp.turn_distance_m,

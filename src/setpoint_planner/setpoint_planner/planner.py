@@ -67,8 +67,8 @@ class CorridorPlanner:
     centre_drift: float = 0.0          # its motion along the left axis per vision update (the odometry's drift), m
     centre_update: int = 0             # counters.updates when it was last measured
     outliers_in_row: int = 0
-    turn_centred: bool = False         # the vehicle reached the new corridor's centre line after the turn
-    turn_holds: int = 0                # vision updates since it faced the new corridor, until then
+    centred: bool = False              # the vehicle reached this corridor's centre line (its first advance is made)
+    centre_holds: int = 0              # vision updates this corridor waited for it
 
     def __post_init__(self) -> None:
         if self.phase is None:
@@ -127,6 +127,7 @@ class CorridorPlanner:
         if self.phase is Phase.LAST_CORRIDOR and ahead < self.params.stop_distance_m:
             self.phase = Phase.COMPLETE
             self.setpoint = np.array([position[0], position[1], self.params.altitude_m])
+            self._centre()
             return self._current()
 
         axis_world = self.R_world_corridor @ self.corridor_axis()
@@ -151,20 +152,22 @@ class CorridorPlanner:
             self.setpoint -= float(lateral @ (self.setpoint - centre)) * lateral
 
     def _centring_after_turn(self, position: np.ndarray) -> bool:
-        """With lateral_source 'vision': True while the first advance along the new corridor waits,
-        the setpoint on its centre line, for the vehicle to come within turn_centre_m of it (as a
-        corridor pose placed it), for turn_centre_holds vision updates at most. In the junction the
-        vehicle is on the first corridor's centre line whatever its offset from the new one; moving
-        off along the new corridor from there would cut the corner by that offset."""
-        if self.turn_centred or self.turn_position is None or self.params.lateral_source != "vision":
+        """With lateral_source 'vision': True while a corridor's first advance (at the start; after
+        the turn, once facing the new corridor) waits, the setpoint on its centre line, for the
+        vehicle to come within centre_first_m of it as a corridor pose placed it, for
+        centre_first_holds vision updates at most. In the junction the vehicle is on the first
+        corridor's centre line whatever its offset from the new one: moving off along the new one
+        from there cuts the corner by that offset. At the start it waits for the vision's first
+        centre line instead of accelerating away on the inertial estimate alone."""
+        if self.centred or self.params.lateral_source != "vision":
             return False
         self._centre()
         offset = abs(float(self.axes()[1] @ (position - self.centre_line))) if self.centre_measured else math.inf
-        self.turn_holds += 1
-        if offset <= self.params.turn_centre_m or self.turn_holds > self.params.turn_centre_holds:
-            self.turn_centred = True
+        self.centre_holds += 1
+        if offset <= self.params.centre_first_m or self.centre_holds > self.params.centre_first_holds:
+            self.centred = True
             return False
-        self.counters.turn_centre_holds += 1
+        self.counters.holds_centring += 1
         return True
 
     def _update_heading(self, R_world_base, R_base_cam, R_cam_world_est) -> None:
@@ -259,6 +262,7 @@ class CorridorPlanner:
         self.end_wall, self.end_sightings = None, 0
         self.centre_line = self.setpoint.copy()
         self.centre_measured, self.centre_drift = False, 0.0
+        self.centred, self.centre_holds = False, 0
 
     def _current(self) -> Setpoint:
         return Setpoint(self.setpoint.copy(), self.yaw)

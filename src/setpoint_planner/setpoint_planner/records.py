@@ -34,8 +34,8 @@ class PlannerParams:
     centre_jump_m: float     # a corridor pose moving the known centre line by more than this is an outlier
     drift_lead: float        # vision updates ahead the measured centre line is carried along its drift
     end_wall_range_m: float  # an end wall sighted farther than this places it but counts no sighting
-    turn_centre_m: float     # after the turn, the advance waits until the vehicle is this near the new centre line
-    turn_centre_holds: int   # for at most this many vision updates
+    centre_first_m: float    # a corridor's first advance waits until the vehicle is this near its centre line
+    centre_first_holds: int  # for at most this many vision updates
 
 
 @dataclass(frozen=True)
@@ -68,4 +68,4 @@ class PlannerCounters:
     corridor_fixes: int = 0        # frames whose corridor pose placed the centre line or the end wall
     corridor_dead_reckoned: int = 0  # frames that reused the last corridor pose (none usable)
     corridor_outliers: int = 0     # corridor poses whose centre line jumped by more than centre_jump_m
-    turn_centre_holds: int = 0     # updates after the turn held until the vehicle was on the new centre line
+    holds_centring: int = 0       # updates a corridor's first advance waited for the vehicle on its centre line

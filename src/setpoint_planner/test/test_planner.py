@@ -15,12 +15,12 @@ from setpoint_planner.planner import (
 R_BASE_CAM = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
 
 
-def params(turn="left", heading="vision", lateral="odometry", trigger="range", drift_lead=0.0):
+def params(turn="left", heading="vision", lateral="odometry", trigger="range", drift_lead=0.0, holds=3):
     return PlannerParams(step_m=1.0, altitude_m=1.5, turn_distance_m=2.5, stop_distance_m=2.5,
                          turn=turn, turn_offset_m=1.2, align_deg=15.0,
                          heading_source=heading, lateral_source=lateral, turn_trigger=trigger,
-                         centre_jump_m=0.5, drift_lead=drift_lead, end_wall_range_m=8.0, turn_centre_m=0.02,
-                         turn_centre_holds=3)
+                         centre_jump_m=0.5, drift_lead=drift_lead, end_wall_range_m=8.0, centre_first_m=0.02,
+                         centre_first_holds=holds)
 
 
 def perfect_vision(R_world_base):
@@ -121,7 +121,7 @@ def fix(lateral=None, end=None, along=(1.0, 0.0, 0.0)):
 def test_vision_lateral_pulls_the_setpoint_to_the_centre_line_despite_a_yaw_error():
     """A 2 deg yaw error tilts every step (eq. 4.2); the corridor pose's centre line cancels it."""
     err = Rotation.from_euler("z", np.radians(2.0)).as_matrix()
-    drift, centred = CorridorPlanner(params()), CorridorPlanner(params(lateral="vision"))
+    drift, centred = CorridorPlanner(params()), CorridorPlanner(params(lateral="vision", holds=0))  # no start wait
     for k in range(10):
         p = np.array([float(k), 0.3, 1.5])  # the vehicle is 0.3 m left of the centre line y = 0
         a = drift.advance_setpoint(p, np.eye(3), R_BASE_CAM, perfect_vision(np.eye(3)) @ err, 30.0, fix(0.3))
@@ -149,7 +149,7 @@ def test_frames_without_a_corridor_pose_dead_reckon_from_the_last_one():
 
 @pytest.mark.parametrize("turn, sign", [("left", 1.0), ("right", -1.0)])
 def test_vision_trigger_takes_the_turn_and_stops_from_the_end_wall_distance(turn, sign):
-    planner = CorridorPlanner(params(turn, lateral="vision", trigger="vision"))
+    planner = CorridorPlanner(params(turn, lateral="vision", trigger="vision", holds=0))
     R = np.eye(3)
     for x in (35.0, 36.0):  # two sightings of the end wall at x = 40 that agree
         planner.advance_setpoint(np.array([x, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 0.1, fix(0.0, 40.0 - x))
@@ -167,7 +167,8 @@ def test_vision_trigger_takes_the_turn_and_stops_from_the_end_wall_distance(turn
     sp = planner.advance_setpoint(np.array([38.8, sign * 8.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned),
                                   0.1, None)
     assert planner.phase is Phase.COMPLETE  # 2.0 m from the new end wall, under stop_distance_m
-    np.testing.assert_allclose(sp.position, [38.8, sign * 8.0, 1.5])
+    # where it is, on the centre line: the last pose's, carried on along the drift of the last two
+    np.testing.assert_allclose(sp.position, [38.8 - sign * 0.05, sign * 8.0, 1.5], atol=1e-9)
 
 
 def test_the_held_turn_point_follows_the_first_corridors_pose_while_the_vehicle_yaws():
@@ -293,20 +294,20 @@ def turned_planner() -> tuple[CorridorPlanner, np.ndarray]:
 
 def test_after_the_turn_the_advance_waits_until_the_vehicle_is_on_the_new_centre_line():
     """The new corridor's pose puts the vehicle 0.1 m off its centre line: the setpoint moves onto
-    the line and holds there; once the vehicle is within turn_centre_m (0.02 m) it advances."""
+    the line and holds there; once the vehicle is within centre_first_m (0.02 m) it advances."""
     planner, R = turned_planner()
     along = (0.0, 1.0, 0.0)
     sp = planner.advance_setpoint(np.array([38.7, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0,
                                   fix(0.1, 29.0, along=along))  # left of +y is -x: the line is at x = 38.8
     np.testing.assert_allclose(sp.position[:2], [38.8, 0.0], atol=1e-9)
-    assert planner.counters.turn_centre_holds == 1
+    assert planner.counters.holds_centring == 1
     sp = planner.advance_setpoint(np.array([38.79, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0,
                                   fix(0.01, 29.0, along=along))
     np.testing.assert_allclose(sp.position[:2], [38.8, 1.0], atol=1e-9)
-    assert planner.counters.turn_centre_holds == 1
+    assert planner.counters.holds_centring == 1
 
 
-def test_the_wait_after_the_turn_ends_after_turn_centre_holds_updates():
+def test_the_wait_after_the_turn_ends_after_centre_first_holds_updates():
     """A vehicle that never comes near the centre line (or a centre line never seen) holds three
     updates, then advances."""
     planner, R = turned_planner()
@@ -316,4 +317,14 @@ def test_the_wait_after_the_turn_ends_after_turn_centre_holds_updates():
                                       fix(0.2, 29.0, along=(0.0, 1.0, 0.0)))
         ys.append(sp.position[1])
     assert ys == pytest.approx([0.0, 0.0, 0.0, 1.0, 2.0])
-    assert planner.counters.turn_centre_holds == 3
+    assert planner.counters.holds_centring == 3
+
+
+def test_the_start_waits_for_the_first_centre_line():
+    """The first two frames carry no centre line: the vehicle holds; the third places it 1 cm away: it advances."""
+    planner = CorridorPlanner(params(lateral="vision", trigger="vision"))
+    R = np.eye(3)
+    xs = [planner.advance_setpoint(np.array([1.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0, fix(lateral)
+                                   ).position[0] for lateral in (None, None, 0.01, 0.01)]
+    assert xs == pytest.approx([1.0, 1.0, 2.0, 3.0])
+    assert planner.counters.holds_centring == 2

@@ -30,7 +30,8 @@ def stamped(msg, t_ns: int):
 def harness():
     ctx = rclpy.Context()
     rclpy.init(context=ctx)
-    node = PlannerNode(context=ctx, parameter_overrides=[Parameter("scene", value="two_corridors")])
+    node = PlannerNode(context=ctx, parameter_overrides=[Parameter("scene", value="two_corridors"),
+                                                         Parameter("centre_first_holds", value=0)])  # no start wait
     peer = rclpy.create_node("planner_test_peer", context=ctx)
     pubs = {t: peer.create_publisher(m, t, QOS) for t, m in (
         (contract.ODOM, Odometry), (contract.VP_POSE, PoseStamped), (contract.VP_STATUS, DiagnosticArray),
