@@ -101,11 +101,12 @@ def fly(xs, y=0.2, z=1.5, **kw) -> list:
 
 def test_offset_height_end_distance_and_opening() -> None:
     poses = fly([33.2, 34.0, 34.8, 35.6])
-    for first, _ in poses[:2]:  # the lines not yet confirmed by a second frame, then the offset by a second one
-        assert first.lateral_source == "none" and first.lateral_var == UNSEEN
-    for pose, cam in poses[2:]:
+    first, _ = poses[0]  # the lines not yet confirmed by a second frame (the first corridor needs no settling)
+    assert first.lateral_source == "none" and first.lateral_var == UNSEEN
+    for pose, cam in poses[1:]:
         assert pose.lateral_source == "floor_pair"
         assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
+    for pose, cam in poses[2:]:
         assert pose.height_m == pytest.approx(cam[2], abs=0.03)
         assert pose.end_m == pytest.approx(END - cam[0], rel=0.05)
         assert pose.opening_side == 1 and pose.opening_m == pytest.approx(OPEN - cam[0], abs=0.05)
@@ -142,9 +143,21 @@ def test_missing_wall_lines_fall_back_as_documented() -> None:
         sources.append(pose.lateral_source)
         if k == 3:
             assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
-    assert sources == ["none", "none", "floor_pair", "floor_right", "none"]
+    assert sources == ["none", "floor_pair", "floor_pair", "floor_right", "none"]
     assert math.isnan(pose.lateral_m) and pose.lateral_var == UNSEEN
     assert pose.width_m == pytest.approx(W, abs=0.03)  # the width stays tracked
+
+
+def test_after_a_turn_the_offset_counts_once_consistent_over_two_frames() -> None:
+    """In a corridor entered by a turn the first offset is held back (the carried estimate holds)
+    until a second agrees; in the first corridor it counts at once (test above)."""
+    tracker = CorridorTracker(PARAMS)
+    tracker.key, tracker.travelled = (0, 1.0), 0.0  # facing +x since a turn
+    sources = []
+    for k in range(3):
+        lines, cam, R_odom_cam = frame([30.0 + 0.8 * k, 0.3, 1.6], seed=k)
+        sources.append(corridor_pose(lines, cam, R_odom_cam, 1e-4, tracker).lateral_source)
+    assert sources == ["none", "none", "floor_pair"]
 
 
 def test_unseen_end_wall_and_opening_are_flagged() -> None:
