@@ -10,7 +10,8 @@ the profile's sensor densities as the filter assumes them) and scores each again
 ground truth (navigation_errors.py), one line per setting. ``--drop-vision START:END`` (sim
 seconds) replays a vision outage: no vision measurement stamped in [START, END) is fused, and
 the report says how the covariance grew, whether the first frame after the gap was accepted,
-and the errors 5 s after it against before it. The vision's measurements are the recorded
+and the errors 5 s after it (at that vision instant, and their RMS over the 5 s from there)
+against their RMS over the 5 s before it. The vision's measurements are the recorded
 ones: a replay does not close the loop.
 """
 from __future__ import annotations
@@ -92,6 +93,7 @@ def outage(log: NavigationLog, odom: dict[int, OdomRecord], nav: NavigationFilte
         return float(np.sqrt(r.pose_cov[5, 5])), float(np.sqrt(r.pose_cov[1, 1]))
 
     before = v & (e.t >= start_s - 5.0) & (e.t < start_s)
+    later = v & (e.t >= end_s + 5.0) & (e.t < end_s + 10.0)  # like for like with `before`: an RMS over 5 s
     after_t = e.t[v & (e.t >= end_s + 5.0)]
     after = (e.t == after_t[0]) if len(after_t) else np.zeros_like(v)
     first = min((t for t, _, _ in nav.vision_log if t >= end_s * 1e9), default=None)
@@ -102,7 +104,9 @@ def outage(log: NavigationLog, odom: dict[int, OdomRecord], nav: NavigationFilte
             "yaw_rms_before_deg": float(np.sqrt(np.mean(e.yaw_deg[before] ** 2))),
             "yaw_5s_after_deg": float(np.abs(e.yaw_deg[after]).max()) if after.any() else None,
             "lateral_rms_before_m": float(np.sqrt(np.mean(e.lateral_m[before] ** 2))),
-            "lateral_5s_after_m": float(np.abs(e.lateral_m[after]).max()) if after.any() else None}
+            "lateral_5s_after_m": float(np.abs(e.lateral_m[after]).max()) if after.any() else None,
+            "yaw_rms_5_10s_after_deg": float(np.sqrt(np.mean(e.yaw_deg[later] ** 2))) if later.any() else None,
+            "lateral_rms_5_10s_after_m": float(np.sqrt(np.mean(e.lateral_m[later] ** 2))) if later.any() else None}
 
 
 def flight_settings(log: NavigationLog) -> tuple[FusionSettings, InertialSensors, int]:
