@@ -122,7 +122,7 @@ class CorridorPlanner:
         if not self.aligned:
             self._centre()  # the hold at the turn follows the new corridor's centre line once seen
             return self._current()
-        if self._centring_after_turn(position):
+        if self._waits_on_centre_line(position):
             return self._current()
         if self.phase is Phase.LAST_CORRIDOR and ahead < self.params.stop_distance_m:
             self.phase = Phase.COMPLETE
@@ -151,7 +151,7 @@ class CorridorPlanner:
                 centre = centre + self.centre_drift * ahead * lateral
             self.setpoint -= float(lateral @ (self.setpoint - centre)) * lateral
 
-    def _centring_after_turn(self, position: np.ndarray) -> bool:
+    def _waits_on_centre_line(self, position: np.ndarray) -> bool:
         """With lateral_source 'vision': True while a corridor's first advance (at the start; after
         the turn, once facing the new corridor) waits, the setpoint on its centre line, for the
         vehicle to come within centre_first_m of it as a corridor pose placed it, for
