@@ -77,7 +77,8 @@ class FusedNavigation:
         if self._i == 0 and self.filter.pending and self.filter.apply_due():
             self._reset()
 
-    def corridor_pose(self, corridor: str, direction: tuple[float, float], camera: np.ndarray):
+    def corridor_pose(self, corridor: str, direction: tuple[float, float], camera: np.ndarray
+                      ) -> tuple[tuple[float, float, float, float], tuple[float, float]]:
         """With the vision due now fused: the filter's corridor pose measured from ``camera``
         (fusion.NavigationFilter.corridor_pose), and the camera's height with its variance."""
         self.fuse_due_vision()
