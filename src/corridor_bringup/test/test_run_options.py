@@ -95,10 +95,10 @@ def test_param_values_are_written_as_ros_reads_their_declared_type():
 
 def test_a_real_lens_sets_the_image_size_and_stretches_the_timeouts(tmp_path):
     ideal = parse(BASE)
-    assert lockstep_timeout_s(ideal) == 5.0 and lockstep_timeout_s(parse(BASE + ["--resolution", "320x240"])) == 5.0
+    assert lockstep_timeout_s(ideal) == 25.0 and lockstep_timeout_s(parse(BASE + ["--resolution", "320x240"])) == 25.0
     t265 = parse(BASE + ["--lens", "t265", "--sensor", "realistic"])
     assert (t265.width, t265.height, t265.lens, t265.sensor) == (848, 800, "t265", "realistic")
-    assert lockstep_timeout_s(t265) == pytest.approx(5.0 * 824 * 824 / (640 * 480))
+    assert lockstep_timeout_s(t265) == pytest.approx(25.0 * 824 * 824 / (640 * 480))
     render = run_parameters(t265, tmp_path)["render_node"]
     assert (render["lens"], render["sensor"], render["sensor_seed"], render["width"]) == ("t265", "realistic", 0, 848)
     assert parse(BASE + ["--lens", "t265", "--resolution", "848x800"]).width == 848

@@ -19,7 +19,7 @@ dynamics_node:
     range_max_m: 50.0              # /range/front max_range (beyond: +inf, REP-117), m
     range_fov_rad: 0.05            # /range/front field_of_view, rad
     lockstep: true                 # hold at every vision instant until an accepted /setpoint stamped t_k arrives
-    lockstep_timeout_s: 5.0        # wall seconds to wait for an accepted /setpoint at t_k before going on (a 640x480 frame takes 0.5-2 s; sim.sh stretches it for a larger render, as a real lens's)
+    lockstep_timeout_s: 25.0       # wall seconds to wait for an accepted /setpoint at t_k before going on: past the render node's two attempts (2 x render_timeout_s), so a slow frame (0.5-2 s, over 5 s on a loaded machine) never lets the simulator step on without it; sim.sh stretches it for a larger render, as a real lens's
     startup_timeout_s: 30.0        # wall seconds to wait for a /setpoint publisher before t_0
     startup_settle_s: 1.0          # wall seconds after a /setpoint publisher appeared, for discovery
     real_time_factor: 1.0          # free-running mode (lockstep false): sim speed / wall-clock speed
