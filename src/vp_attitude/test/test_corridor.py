@@ -31,10 +31,12 @@ PARAMS = CorridorParams(**yaml.safe_load(CONFIG.read_text())
 
 def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: bool = True,
                    end_wall: bool = True, end_junction: bool = True, marking: bool = False,
-                   cabinet: tuple[float, float] | None = None) -> list:
+                   cabinet: tuple[float, float] | None = None, pale_left: bool = False) -> list:
     """(start, end, label) world segments of a corridor along x that turns left at its end.
     `marking`: a painted stripe 6 cm wide, 0.3 m inside the left wall; `cabinet`: (x0, x1) of a
-    cabinet 0.45 m deep along the left wall, hiding its junction, skirting and the floor there."""
+    cabinet 0.45 m deep along the left wall, hiding its junction, skirting and the floor there;
+    `pale_left`: the left junction seen only in 0.45 m pieces, one per floor tile (a pale skirting's
+    foot between the tile shades)."""
     half = W / 2
     segs = []
     for side, on in ((1.0, left_wall), (-1.0, right_wall)):
@@ -44,7 +46,8 @@ def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: 
             spans = [(-5.0, cabinet[0]), (cabinet[1], stop)]
             segs.append(([cabinet[0], half - CABINET, 0.0], [cabinet[1], half - CABINET, 0.0], 0))
         for a, b in spans if on else ():
-            segs.append(([a, side * half, 0.0], [b, side * half, 0.0], 0))
+            pieces = [(x, x + 0.45) for x in np.arange(a, b, 0.5)] if pale_left and side > 0 else [(a, b)]
+            segs += [([x0, side * half, 0.0], [x1, side * half, 0.0], 0) for x0, x1 in pieces]
             segs.append(([a, side * (half - SKIRT_IN), SKIRT_UP], [b, side * (half - SKIRT_IN), SKIRT_UP], 0))
             segs.append(([a, side * half, 1.0], [b, side * half, 1.0], 0))                 # dado rail
     if end_wall and end_junction:
@@ -217,3 +220,31 @@ def test_a_marking_is_told_over_frames_and_a_wall_outweighs_a_stray_cue() -> Non
     verdicts = [plain, plain, marking, plain, plain, plain, marking, plain]
     ratios = [wall.observe(-1.0, [-1.3], [v])[0] for v in verdicts]
     assert max(ratios) < MARKING_LLR and ratios[-1] < 0.0
+
+
+def test_a_junction_seen_in_pieces_is_joined_by_its_skirting() -> None:
+    """The left junction only in pieces shorter than min_length_m, its skirting's top edge long: the
+    pieces join into the junction (the top edge alone would put the wall 7 cm out), while the floor
+    tiles' joints, also in pieces but with no skirting beside them, stay out."""
+    poses = fly(np.arange(24.0, 33.0, 0.8), y=0.15, pale_left=True)
+    for pose, cam in poses[1:]:
+        assert pose.lateral_source == "floor_pair"
+        assert pose.lateral_m == pytest.approx(cam[1], abs=0.01)
+        assert pose.width_m == pytest.approx(W, abs=0.02)
+
+
+def test_the_end_wall_seen_last_is_the_next_corridors_outer_wall() -> None:
+    """At a right turn the end wall seen 1.2 m ahead (then 1.1 m: the camera moved on 0.1 m) becomes
+    the new corridor's left wall, the right one the tracked width away: a lane line 0.25 m inside
+    the left wall is no wall of the new corridor."""
+    tracker = CorridorTracker(PARAMS)
+    tracker.start_frame((0, 1.0), np.eye(3), np.array([10.0, 0.0, 1.5]))
+    tracker.update_width(2.0, 1e-4)
+    tracker.track("end", 0, 1.2, 0.1)
+    tracker.track("end", 0, 1.2, 0.1)
+    facing_minus_y = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    tracker.start_frame((1, -1.0), facing_minus_y, np.array([10.1, 0.0, 1.5]))
+    assert tracker.walls_placed()
+    assert tracker.tracks["wall+1"].value == pytest.approx(1.1)
+    assert tracker.tracks["wall-1"].value == pytest.approx(-0.9)
+    assert tracker.at_wall(1.0, 1.12) and not tracker.at_wall(1.0, 0.85)

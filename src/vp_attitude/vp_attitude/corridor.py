@@ -28,7 +28,7 @@ import numpy as np
 
 from fisheye_camera.mount import R_BASE_CAM
 
-from . import junctions
+from . import junctions, pieces
 from .corridor_track import UNMARKED_LLR, UNSEEN, CorridorParams, CorridorTracker
 from .junctions import Candidate
 from .params import REFERENCE_F
@@ -102,7 +102,11 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     along_planes = np.flatnonzero(lines.labels == axis)
     across_planes = np.flatnonzero(lines.labels == 1 - axis)
     args = (n_C, junctions.rays_by_plane(rays_C, lines.point_plane))
-    floor_sides = junctions.candidates(*args, along_planes, 0, True, h, p)
+    floor_lines = junctions.candidates(*args, along_planes, 0, True, h, p, min_length=0.0)
+    floor_sides = [c for c in floor_lines if c.hi - c.lo >= p.min_length_m]
+    joined = pieces.joined_pieces([c for c in floor_lines if c.hi - c.lo < p.min_length_m], floor_sides, h,
+                                 lines.pixel_rad, p.min_length_m)
+    floor_sides += [c for c in joined if tracker.at_wall(math.copysign(1.0, c.position), c.position)]
     texture = junctions.floor_texture(rays_C, lines.point_plane, lines.labels, axis, h,
                                       math.sin(math.radians(p.min_depression_deg)))
     skirting = (tracker.skirting_m, h, lines.pixel_rad, tracker.skirting_measured)

@@ -159,9 +159,10 @@ def rays_by_plane(rays_C: np.ndarray, point_plane: np.ndarray) -> tuple[np.ndarr
 
 
 def candidates(normals_C: np.ndarray, grouped: tuple[np.ndarray, np.ndarray], planes: np.ndarray,
-               family: int, floor: bool, h: float, p: CorridorParams) -> list[Candidate]:
-    """Long floor (z = -h) or ceiling (z = +h) lines of C direction `family` (0 along, 1 across);
-    `grouped`: `rays_by_plane`."""
+               family: int, floor: bool, h: float, p: CorridorParams,
+               min_length: float | None = None) -> list[Candidate]:
+    """Floor (z = -h) or ceiling (z = +h) lines of C direction `family` (0 along, 1 across) spanning
+    `min_length` (default `p.min_length_m`: long lines); `grouped`: `rays_by_plane`."""
     rays, starts = grouped
     other = 1 - family  # the horizontal coordinate that places the line
     sin_min = math.sin(math.radians(p.min_depression_deg))
@@ -175,13 +176,13 @@ def candidates(normals_C: np.ndarray, grouped: tuple[np.ndarray, np.ndarray], pl
             continue
         pos = (h if floor else -h) * n[2] / n[other]
         along = r[:, family] * h / np.abs(r[:, 2])
-        if along.max() - along.min() >= p.min_length_m:
+        if along.max() - along.min() >= (p.min_length_m if min_length is None else min_length):
             var = ((h * h + pos * pos) / h * sigma) ** 2
             out.append(Candidate(float(pos), float(var), float(along.min()), float(along.max()), len(r)))
     return out
 
 
-def _cluster(cands: list[Candidate], tol: float) -> Candidate:
+def cluster(cands: list[Candidate], tol: float) -> Candidate:
     """The support-weighted mean of the candidates within `tol` of the first (one physical line
     seen as several segments), with the union of their extents."""
     same = [c for c in cands if abs(c.position - cands[0].position) <= tol]
@@ -195,7 +196,7 @@ def physical_lines(cands: list[Candidate], tol: float) -> list[Candidate]:
     """The physical lines among candidates, nearest the camera first (see `_cluster`)."""
     rest, out = sorted(cands, key=lambda c: abs(c.position)), []
     while rest:
-        out.append(_cluster(rest, tol))
+        out.append(cluster(rest, tol))
         rest = [c for c in rest if abs(c.position - rest[0].position) > tol]
     return out
 
@@ -264,10 +265,12 @@ def end_wall(cands: list[Candidate], left: float, right: float, side_end: float 
 
     The skirting (`skirting`: its height s, the camera's height h, the pixel's angle) shows as a
     second line h / (h - s) farther once assumed on the floor; the blur pushes both edges of its
-    thin band apart by a fraction of a pixel, so a pair is placed by its mean depression, which
-    is the skirting's middle, s / 2 up. Where the skirting spans fewer than RESOLVED_PX pixels
-    the two merge into its top edge, placed back at its foot. A line alone that far beyond the
-    side junctions' end is a top edge whose foot was not resolved: the corner is the end wall."""
+    thin band apart by a fraction of a pixel, so a pair is placed by its mean depression, which is
+    the skirting's middle, s / 2 up. Of several partners, the one nearest h / (h - s): a lane line
+    round the turn 0.25 m inside the wall is another (furnished_narrow_service, near the turn). Where the skirting spans
+    fewer than RESOLVED_PX pixels the two merge into its top edge, placed back at its foot. A line
+    alone that far beyond the side junctions' end is a top edge whose foot was not resolved: the
+    corner is the end wall."""
     half = 0.5 * (left - right)
     wide = physical_lines([c for c in cands if c.position > 0.0 and min(c.hi, left) - max(c.lo, right) >= half], tol)
     if not wide:
@@ -275,10 +278,10 @@ def end_wall(cands: list[Candidate], left: float, right: float, side_end: float 
     ref = side_end if side_end is not None else 0.0
     best = min(wide, key=lambda c: abs(c.position - ref))
     s, h, pixel = skirting
-    pair = [c for c in wide if PAIR_RATIO[0] < c.position / best.position < PAIR_RATIO[1]
-            or PAIR_RATIO[0] < best.position / c.position < PAIR_RATIO[1]]
+    ratios = [(max(c.position, best.position) / min(c.position, best.position), c) for c in wide if c is not best]
+    pair = [(abs(r - h / (h - s)), c) for r, c in ratios if PAIR_RATIO[0] < r < PAIR_RATIO[1]]
     if pair:
-        near, far = sorted((best.position, pair[0].position))
+        near, far = sorted((best.position, min(pair, key=lambda e: e[0])[1].position))
         middle = 0.5 * (math.atan2(h, near) + math.atan2(h, far))
         return Candidate((h - 0.5 * s) / math.tan(middle), best.variance, best.lo, best.hi, best.support)
     if _skirting_px(s, h, best.position, pixel) < RESOLVED_PX:
