@@ -193,7 +193,7 @@ def cluster(cands: list[Candidate], tol: float) -> Candidate:
 
 
 def physical_lines(cands: list[Candidate], tol: float) -> list[Candidate]:
-    """The physical lines among candidates, nearest the camera first (see `_cluster`)."""
+    """The physical lines among candidates, nearest the camera first (see `cluster`)."""
     rest, out = sorted(cands, key=lambda c: abs(c.position)), []
     while rest:
         out.append(cluster(rest, tol))
@@ -267,10 +267,10 @@ def end_wall(cands: list[Candidate], left: float, right: float, side_end: float 
     second line h / (h - s) farther once assumed on the floor; the blur pushes both edges of its
     thin band apart by a fraction of a pixel, so a pair is placed by its mean depression, which is
     the skirting's middle, s / 2 up. Of several partners, the one nearest h / (h - s): a lane line
-    round the turn 0.25 m inside the wall is another (furnished_narrow_service, near the turn). Where the skirting spans
-    fewer than RESOLVED_PX pixels the two merge into its top edge, placed back at its foot. A line
-    alone that far beyond the side junctions' end is a top edge whose foot was not resolved: the
-    corner is the end wall."""
+    round the turn 0.25 m inside the wall is another (furnished_narrow_service). Where the skirting
+    spans fewer than RESOLVED_PX pixels the two merge into its top edge, placed back at its foot. A
+    line alone that far beyond the side junctions' end is a top edge whose foot was not resolved:
+    the corner is the end wall."""
     half = 0.5 * (left - right)
     wide = physical_lines([c for c in cands if c.position > 0.0 and min(c.hi, left) - max(c.lo, right) >= half], tol)
     if not wide:
