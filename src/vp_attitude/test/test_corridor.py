@@ -102,6 +102,14 @@ def fly(xs, y=0.2, z=1.5, **kw) -> list:
     return out
 
 
+def assert_walls_placed(poses: list, lateral_tol: float, width_tol: float) -> None:
+    """Every pose from both walls' junctions, its offset and the width right within the tolerances."""
+    for pose, cam in poses:
+        assert pose.lateral_source == "floor_pair"
+        assert pose.lateral_m == pytest.approx(cam[1], abs=lateral_tol)
+        assert pose.width_m == pytest.approx(W, abs=width_tol)
+
+
 def test_offset_height_end_distance_and_opening() -> None:
     poses = fly([33.2, 34.0, 34.8, 35.6])
     first, _ = poses[0]  # the lines not yet confirmed by a second frame (the first corridor needs no settling)
@@ -184,11 +192,7 @@ def test_a_marking_parallel_to_the_wall_is_not_its_junction() -> None:
     """A painted stripe inside the left wall, the floor joints running on across it: once the
     frames have called it a marking (the evidence of two frames), the offset and the width come
     from the walls."""
-    poses = fly(np.arange(24.0, 35.0, 0.8), y=0.15, marking=True)
-    for pose, cam in poses[3:]:
-        assert pose.lateral_source == "floor_pair"
-        assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
-        assert pose.width_m == pytest.approx(W, abs=0.05)
+    assert_walls_placed(fly(np.arange(24.0, 35.0, 0.8), y=0.15, marking=True)[3:], 0.02, 0.05)
 
 
 def test_a_cabinet_hiding_the_junction_for_10_m_leaves_the_offset_right() -> None:
@@ -226,11 +230,7 @@ def test_a_junction_seen_in_pieces_is_joined_by_its_skirting() -> None:
     """The left junction only in pieces shorter than min_length_m, its skirting's top edge long: the
     pieces join into the junction (the top edge alone would put the wall 7 cm out), while the floor
     tiles' joints, also in pieces but with no skirting beside them, stay out."""
-    poses = fly(np.arange(24.0, 33.0, 0.8), y=0.15, pale_left=True)
-    for pose, cam in poses[1:]:
-        assert pose.lateral_source == "floor_pair"
-        assert pose.lateral_m == pytest.approx(cam[1], abs=0.01)
-        assert pose.width_m == pytest.approx(W, abs=0.02)
+    assert_walls_placed(fly(np.arange(24.0, 33.0, 0.8), y=0.15, pale_left=True)[1:], 0.01, 0.02)
 
 
 def test_the_end_wall_seen_last_is_the_next_corridors_outer_wall() -> None:
