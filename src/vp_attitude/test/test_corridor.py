@@ -244,7 +244,7 @@ def test_the_end_wall_seen_last_is_the_next_corridors_outer_wall() -> None:
     tracker.track("end", 0, 1.2, 0.1)
     facing_minus_y = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
     tracker.start_frame((1, -1.0), facing_minus_y, np.array([10.1, 0.0, 1.5]))
-    assert tracker.walls_placed()
+    assert not tracker.walls_placed()  # carried, not placed: a line at a carried wall alone places nothing
     assert tracker.tracks["wall+1"].value == pytest.approx(1.1)
     assert tracker.tracks["wall-1"].value == pytest.approx(-0.9)
     assert tracker.at_wall(1.0, 1.12) and not tracker.at_wall(1.0, 0.85)

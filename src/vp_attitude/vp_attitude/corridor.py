@@ -29,7 +29,7 @@ import numpy as np
 from fisheye_camera.mount import R_BASE_CAM
 
 from . import junctions, pieces
-from .corridor_track import UNMARKED_LLR, UNSEEN, CorridorParams, CorridorTracker
+from .corridor_track import END_SWITCH_FRAMES, UNMARKED_LLR, UNSEEN, CorridorParams, CorridorTracker
 from .junctions import Candidate
 from .params import REFERENCE_F
 
@@ -131,7 +131,8 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     tracker.note_skirting([pick.skirting_m for pick in picks.values()])
     across = junctions.candidates(*args, across_planes, 1, True, h, p)
     end = junctions.end_wall(across, left, right, side_end, 0.5 * p.side_gate_m, skirting[:3])
-    if end is not None and not tracker.track("end", 0, end.position, p.end_gate_ratio * end.position):
+    if end is not None and not tracker.track("end", 0, end.position, p.end_gate_ratio * end.position,
+                                             END_SWITCH_FRAMES):
         end = None
     end_var = end.variance + (end.position / h) ** 2 * height_var if end else UNSEEN
     opening = _opening(seen, end, tracker.width, p)

@@ -34,6 +34,7 @@ class LineTrack:
     axis: int
     value: float | None = None
     pending: float | None = None
+    run: int = 0
 
     def move(self, delta_C: np.ndarray) -> None:
         """The camera moved by delta_C (corridor frame): the line moved by -delta_C relative to it."""
@@ -41,14 +42,19 @@ class LineTrack:
         self.value = None if self.value is None else self.value - d
         self.pending = None if self.pending is None else self.pending - d
 
-    def update(self, pick: float | None, gate: float) -> bool:
-        """Whether `pick` is consistent across frames."""
+    def update(self, pick: float | None, gate: float, switch_frames: int = 2) -> bool:
+        """Whether `pick` is consistent across frames: with the track, or with the previous frame's
+        pick; a track already held gives way to another line once `switch_frames` consecutive
+        frames agree on it."""
         if pick is None:
             return False
-        for ref in (self.value, self.pending):
-            if ref is not None and abs(pick - ref) <= gate:
-                self.value, self.pending = pick, None
-                return True
+        if self.value is not None and abs(pick - self.value) <= gate:
+            self.value, self.pending, self.run = pick, None, 0
+            return True
+        self.run = self.run + 1 if self.pending is not None and abs(pick - self.pending) <= gate else 1
+        if self.run >= (2 if self.value is None else switch_frames):
+            self.value, self.pending, self.run = pick, None, 0
+            return True
         self.pending = pick
         return False
 
@@ -117,6 +123,7 @@ class CorridorTracker:
     markings: MarkingEvidence = field(default_factory=MarkingEvidence)
     travelled: float = math.inf
     R_C_odom: np.ndarray = field(default_factory=lambda: np.eye(3))
+    walls_carried: bool = False
 
     @property
     def skirting_m(self) -> float:
@@ -142,6 +149,7 @@ class CorridorTracker:
             walls = self._turn_walls(R_C_odom, p) if self.key is not None else {}
             self.travelled = 0.0 if self.key is not None else math.inf
             self.tracks, self.key, self.settle_count, self.markings = walls, key, 0, MarkingEvidence()
+            self.walls_carried = bool(walls)
         elif self.last_position is not None:
             delta = R_C_odom @ (p - self.last_position)
             for t in self.tracks.values():
@@ -169,9 +177,10 @@ class CorridorTracker:
         camera; -inf in the first corridor."""
         return -self.travelled
 
-    def track(self, name: str, axis: int, pick: float, gate: float) -> bool:
-        """Whether this frame's pick for the line `name` agrees with the previous frames."""
-        return self.tracks.setdefault(name, LineTrack(axis)).update(pick, gate)
+    def track(self, name: str, axis: int, pick: float, gate: float, switch_frames: int = 2) -> bool:
+        """Whether this frame's pick for the line `name` agrees with the previous frames
+        (`LineTrack.update`)."""
+        return self.tracks.setdefault(name, LineTrack(axis)).update(pick, gate, switch_frames)
 
     def at_wall(self, side: float, position: float) -> bool:
         """Whether a junction pick of `side` lies at that side's tracked wall (True before any)."""
@@ -185,12 +194,15 @@ class CorridorTracker:
         return AT_WALL_MARKING_LLR if self.walls_placed() and self.at_wall(side, position) else MARKING_LLR
 
     def walls_placed(self) -> bool:
-        """Whether this corridor's walls were placed (`place_walls`) since its first frame."""
-        return "wall+1" in self.tracks
+        """Whether this corridor's walls were placed (`place_walls`) since its first frame: walls
+        carried through the turn (`_turn_walls`) tell a wall from a line inside it, but a line at
+        one of them alone places nothing (the end wall they come from may have been a line too)."""
+        return "wall+1" in self.tracks and not self.walls_carried
 
     def place_walls(self, lateral: float) -> None:
         """Both walls relative to the camera from a lateral offset and the tracked width."""
         if self.width is not None:
+            self.walls_carried = False
             for side in (1.0, -1.0):
                 self.tracks[f"wall{side:+.0f}"] = LineTrack(1, side * 0.5 * self.width - lateral)
 
@@ -258,6 +270,12 @@ MARKING_ASSOCIATE_M = 0.04
 
 MARKING_MEMORY_FRAMES = 10
 """A line not seen for this many frames is forgotten."""
+
+END_SWITCH_FRAMES = 3
+"""Consecutive frames that must agree on another line before a held end wall gives way to it: a
+guide line round the turn, picked in two frames near the corner of furnished_hospital_ward, took
+the end wall 0.68 m nearer, and the turn so early that the vehicle flew the next corridor 0.6-0.8 m
+off its centre line, into the wall."""
 
 SETTLE_FRAMES = 2
 """Consecutive consistent lateral offsets before a corridor's offset is believed."""
