@@ -163,7 +163,7 @@ class CorridorTracker:
         the new frame C, and the other one the tracked width away. A border band or a bench's foot
         inside a wall would else pass for it, alone, until the marking evidence of the new
         corridor's lines builds up (furnished_wide_lobby's scripted track: the lateral error's p95
-        0.31 m after the turn without them, 0.013 m with them)."""
+        0.31 m after the turn without them, 0.014 m with them)."""
         end = self.tracks.get("end")
         if end is None or end.value is None or self.width is None or self.last_position is None:
             return {}
