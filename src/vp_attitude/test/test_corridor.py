@@ -18,7 +18,7 @@ from vp_attitude.corridor import (
     corridor_frame,
     corridor_pose,
 )
-from vp_attitude.corridor_track import MARKING_LLR, UNMARKED_LLR, MarkingEvidence
+from vp_attitude.corridor_track import END_SWITCH_FRAMES, MARKING_LLR, UNMARKED_LLR, LineTrack, MarkingEvidence
 from vp_attitude.junctions import Verdict
 
 W, END, OPEN = 2.4, 40.0, 37.6      # corridor width, end wall, near edge of the left opening (world x)
@@ -233,18 +233,14 @@ def test_a_junction_seen_in_pieces_is_joined_by_its_skirting() -> None:
     assert_walls_placed(fly(np.arange(24.0, 33.0, 0.8), y=0.15, pale_left=True)[1:], 0.01, 0.02)
 
 
-def test_the_end_wall_seen_last_is_the_next_corridors_outer_wall() -> None:
-    """At a right turn the end wall seen 1.2 m ahead (then 1.1 m: the camera moved on 0.1 m) becomes
-    the new corridor's left wall, the right one the tracked width away: a lane line 0.25 m inside
-    the left wall is no wall of the new corridor."""
-    tracker = CorridorTracker(PARAMS)
-    tracker.start_frame((0, 1.0), np.eye(3), np.array([10.0, 0.0, 1.5]))
-    tracker.update_width(2.0, 1e-4)
-    tracker.track("end", 0, 1.2, 0.1)
-    tracker.track("end", 0, 1.2, 0.1)
-    facing_minus_y = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
-    tracker.start_frame((1, -1.0), facing_minus_y, np.array([10.1, 0.0, 1.5]))
-    assert not tracker.walls_placed()  # carried, not placed: a line at a carried wall alone places nothing
-    assert tracker.tracks["wall+1"].value == pytest.approx(1.1)
-    assert tracker.tracks["wall-1"].value == pytest.approx(-0.9)
-    assert tracker.at_wall(1.0, 1.12) and not tracker.at_wall(1.0, 0.85)
+def test_a_held_end_wall_gives_way_only_to_a_line_three_frames_agree_on() -> None:
+    """A guide line 0.7 m nearer in two frames leaves the held end wall; in three it takes its place.
+    A side line (two frames) switches after two."""
+    end = LineTrack(0)
+    assert not end.update(3.0, 0.15, END_SWITCH_FRAMES) and end.update(3.0, 0.15, END_SWITCH_FRAMES)
+    assert [end.update(2.3, 0.12, END_SWITCH_FRAMES) for _ in range(2)] == [False, False]
+    assert end.value == pytest.approx(3.0) and end.update(3.0, 0.15, END_SWITCH_FRAMES)
+    assert [end.update(2.3, 0.12, END_SWITCH_FRAMES) for _ in range(3)] == [False, False, True]
+    assert end.value == pytest.approx(2.3)
+    side = LineTrack(1, 1.2)
+    assert [side.update(0.9, 0.08) for _ in range(2)] == [False, True] and side.value == pytest.approx(0.9)

@@ -122,8 +122,6 @@ class CorridorTracker:
     settle_count: int = 0
     markings: MarkingEvidence = field(default_factory=MarkingEvidence)
     travelled: float = math.inf
-    R_C_odom: np.ndarray = field(default_factory=lambda: np.eye(3))
-    walls_carried: bool = False
 
     @property
     def skirting_m(self) -> float:
@@ -142,35 +140,18 @@ class CorridorTracker:
 
     def start_frame(self, key: tuple, R_C_odom: np.ndarray, p_odom_cam: np.ndarray) -> None:
         """Carry the tracks by the odometry displacement since the last frame; a new corridor
-        axis (the turn) starts new tracks: the end wall and the side lines are new lines, but the
-        end wall seen last is the new corridor's outer wall (`_turn_walls`)."""
+        axis (the turn) starts new tracks: the end wall and the side lines are new lines."""
         p = np.asarray(p_odom_cam, float)
         if key != self.key:
-            walls = self._turn_walls(R_C_odom, p) if self.key is not None else {}
             self.travelled = 0.0 if self.key is not None else math.inf
-            self.tracks, self.key, self.settle_count, self.markings = walls, key, 0, MarkingEvidence()
-            self.walls_carried = bool(walls)
+            self.tracks, self.key, self.settle_count, self.markings = {}, key, 0, MarkingEvidence()
         elif self.last_position is not None:
             delta = R_C_odom @ (p - self.last_position)
             for t in self.tracks.values():
                 t.move(delta)
             self.markings.move(float(delta[1]))
             self.travelled += float(delta[0])
-        self.last_position, self.R_C_odom = p, R_C_odom
-
-    def _turn_walls(self, R_C_odom: np.ndarray, p_odom_cam: np.ndarray) -> dict:
-        """The new corridor's walls after the turn: the end wall of the corridor before, turned into
-        the new frame C, and the other one the tracked width away. A border band or a bench's foot
-        inside a wall would else pass for it, alone, until the marking evidence of the new
-        corridor's lines builds up (furnished_wide_lobby's scripted track: the lateral error's p95
-        0.31 m after the turn without them, 0.014 m with them)."""
-        end = self.tracks.get("end")
-        if end is None or end.value is None or self.width is None or self.last_position is None:
-            return {}
-        ahead = end.value - float(self.R_C_odom[0] @ (p_odom_cam - self.last_position))
-        y = float((R_C_odom @ self.R_C_odom.T)[1, 0] * ahead)
-        side = math.copysign(1.0, y)
-        return {f"wall{side:+.0f}": LineTrack(1, y), f"wall{-side:+.0f}": LineTrack(1, y - side * self.width)}
+        self.last_position = p
 
     def turned_at(self) -> float:
         """Where the vehicle turned into this corridor (its axis first faced), x relative to the
@@ -194,15 +175,12 @@ class CorridorTracker:
         return AT_WALL_MARKING_LLR if self.walls_placed() and self.at_wall(side, position) else MARKING_LLR
 
     def walls_placed(self) -> bool:
-        """Whether this corridor's walls were placed (`place_walls`) since its first frame: walls
-        carried through the turn (`_turn_walls`) tell a wall from a line inside it, but a line at
-        one of them alone places nothing (the end wall they come from may have been a line too)."""
-        return "wall+1" in self.tracks and not self.walls_carried
+        """Whether this corridor's walls were placed (`place_walls`) since its first frame."""
+        return "wall+1" in self.tracks
 
     def place_walls(self, lateral: float) -> None:
         """Both walls relative to the camera from a lateral offset and the tracked width."""
         if self.width is not None:
-            self.walls_carried = False
             for side in (1.0, -1.0):
                 self.tracks[f"wall{side:+.0f}"] = LineTrack(1, side * 0.5 * self.width - lateral)
 
