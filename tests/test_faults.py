@@ -72,9 +72,13 @@ def test_every_render_failing_lands_by_failsafe_and_exits_4(tmp_path):
     assert leftovers == [], f"temporary folders left behind: {leftovers}"
 
 
-def _cpu_s(pid: int) -> float:
-    """User + system CPU seconds of a process."""
-    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+def _cpu_s(pid: int, last: float = 0.0) -> float:
+    """User + system CPU seconds of a process; `last` once it has ended (a POV-Ray that finished
+    its frame and exited spins no more than one asleep on its stopped renderer's pipe)."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except FileNotFoundError:
+        return last
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
@@ -108,14 +112,14 @@ def test_a_hung_renderer_times_out_is_killed_and_listed_and_its_povray_sleeps(tm
         before = _cpu_s(povray)
         while True:
             time.sleep(0.5)
-            now = _cpu_s(povray)
+            now = _cpu_s(povray, before)
             if now - before <= 0.05:
                 break
             assert time.monotonic() < settle, "POV-Ray never stopped rendering"
             before = now
-        before = _cpu_s(povray)
+        before = _cpu_s(povray, now)
         time.sleep(2.0)
-        assert _cpu_s(povray) - before < 0.2, "POV-Ray spins while its renderer is stopped"
+        assert _cpu_s(povray, before) - before < 0.2, "POV-Ray spins while its renderer is stopped"
         assert proc.wait(timeout=180) == EXIT_VISION
     finally:
         if proc.poll() is None:
