@@ -7,11 +7,13 @@ image is written, while we wait for the next pose), then waits for its own
 pose file ``pose<N>.inc``: it loops on ``file_exists()`` of that file, and
 between checks sleeps in ``file_exists("wake.fifo")`` (opening a FIFO for
 reading blocks in open(2) until a writer comes: no busy work). We write the
-pose file atomically (rename), then open and close ``wake.fifo`` at once and
-again every 50 ms until the frame's image is closed: each such open lets a
-blocked POV-Ray through, and none is held, so a renderer that is stopped
-(SIGSTOP) leaves POV-Ray asleep in open(2) rather than spinning on an open
-writer. Correctness rests on the per-frame file name alone; the FIFO only
+pose file atomically (rename), then open ``wake.fifo`` for writing and close it
+at once, again every 50 ms until the frame's image is closed: each such open
+lets a blocked POV-Ray through. The open is non-blocking and write-only, so it
+fails unless POV-Ray waits in its open, and open and close run in libc without
+releasing the GIL between them: a renderer stopped (SIGSTOP) all but never
+holds a writer, which would leave POV-Ray spinning rather than asleep in
+open(2). Correctness rests on the per-frame file name alone; the FIFO only
 saves CPU. The image is taken the moment POV-Ray closes it (inotify
 IN_CLOSE_WRITE), not when its front end gets round to the next frame.
 """
@@ -49,6 +51,8 @@ _SETPRIV = shutil.which("setpriv")
 """util-linux setpriv: POV-Ray gets SIGKILL when the renderer's process dies (even by SIGKILL)."""
 
 
+_LIBC_HOLDING_GIL = ctypes.PyDLL(None)
+"""libc through ctypes.PyDLL: no other Python thread runs between two of its calls."""
 _IN_CLOSE_WRITE = 0x00000008
 _INOTIFY_EVENT = struct.Struct("iIII")
 
@@ -184,6 +188,7 @@ class Renderer:
         fifo = self._dir / "wake.fifo"
         if not fifo.exists():
             os.mkfifo(fifo)
+        self._fifo = bytes(fifo)
         for old in [*self._dir.glob("frame*.ppm"), *self._dir.glob("pose*.inc")]:
             old.unlink()
         args = [
@@ -238,7 +243,9 @@ class Renderer:
 
     def _wake_povray(self) -> None:
         """Open and close the wake FIFO: a POV-Ray blocked in its open(2) of it goes on."""
-        os.close(os.open(self._dir / "wake.fifo", os.O_RDWR | os.O_NONBLOCK))
+        fd = _LIBC_HOLDING_GIL.open(self._fifo, os.O_WRONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+        if fd >= 0:
+            _LIBC_HOLDING_GIL.close(fd)
 
     @property
     def last_trace_s(self) -> float:
