@@ -7,6 +7,14 @@ once per period. Between its periods an output predictor (as EKF2's) integrates 
 and accelerometer, less the filter's biases, from the filter's last state, so the controller
 gets a fresh attitude and rate at every physics step; at each period's end it is reset to the
 filter's state, which is what /odom carries.
+
+The setpoint is placed in the filter's map (the planner puts it on the centre line of
+/navigation/corridor), and the map moves under it: the first corridor's length is known only
+through the flow's scale, so when the filter learns that scale better (the vehicle accelerates
+down the next corridor), it moves the vehicle and every landmark along the first corridor
+together, by up to 0.2 m in a second. A setpoint left where it was would move the vehicle by
+as much against the walls. So a setpoint is anchored: the controller flies it shifted by how far
+the centre line and the end wall of its corridor moved since it came (``setpoint_shift``).
 """
 from __future__ import annotations
 
@@ -15,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .eskf import N_CORE
 from .fusion import NavigationFilter, VisionAttitude, VisionCorridor, start_filter
 from .imu import PeriodSample, Sensors
 from .model import quaternion
@@ -65,8 +74,35 @@ class FusedNavigation:
         self.filter = NavigationFilter(eskf, sensors.spec, options.settings, period_ns, options.latency_ns,
                                        options.t_cam)
         self.samples: list[PeriodSample] = []  # the periods since the node last took them
+        self.setpoint_shift = (0.0, 0.0)  # how far the anchored setpoint's corridor moved (x, y, world), m
+        self._anchor: tuple[tuple[float, float], list[float]] | None = None
+        self._anchor_names: tuple[str, str] = ("", "")
         self._i = 0
         self._reset()
+
+    def anchor_setpoint(self, corridor: str, direction: tuple[float, float]) -> None:
+        """Tie the setpoint given now to the map as it stands: to the centre line and the end wall of
+        ``corridor`` (its direction in the world), those of them the map holds."""
+        self._anchor_names = (f"centre:{corridor}", f"end:{corridor}")
+        self._anchor = (direction, self._anchor_landmarks())
+        self.setpoint_shift = (0.0, 0.0)
+
+    def _anchor_landmarks(self) -> list[float]:
+        f = self.filter.f
+        out = []
+        for name in self._anchor_names:
+            i = f.index(name)
+            out.append(math.nan if i is None else float(f.x.landmarks[i - N_CORE]))
+        return out
+
+    def _shift_setpoint(self) -> None:
+        """The anchored setpoint's shift: the centre line's move along the corridor's left normal, the
+        end wall's along its direction (a landmark the map lacked at the anchor moves nothing)."""
+        if self._anchor is None:
+            return
+        (dx, dy), before = self._anchor
+        across, along = (b - a if math.isfinite(a) else 0.0 for a, b in zip(before, self._anchor_landmarks()))
+        self.setpoint_shift = (-dy * across + dx * along, dx * across + dy * along)
 
     def vision(self, m: VisionAttitude | VisionCorridor) -> None:
         self.filter.vision(m)
@@ -76,6 +112,7 @@ class FusedNavigation:
         period would first, and put the predictor on the result."""
         if self._i == 0 and self.filter.pending and self.filter.apply_due():
             self._reset()
+            self._shift_setpoint()
 
     def corridor_pose(self, corridor: str, direction: tuple[float, float], camera: np.ndarray
                       ) -> tuple[tuple[float, float, float, float], tuple[float, float]]:
@@ -96,6 +133,7 @@ class FusedNavigation:
             self.samples.append(sample)
             self._i = 0
             self._reset()
+            self._shift_setpoint()
         return self.estimated
 
     def _reset(self) -> None:

@@ -123,7 +123,7 @@ class DynamicsNode(Node):
         if problem:
             self.get_logger().warning(f"/setpoint stamped {t * 1e-9:.3f} s rejected: {problem}; keeping the last one")
         else:
-            self.sim.set_setpoint(*position, yaw_of(orientation))
+            self.sim.set_setpoint(*position, yaw_of(orientation), self.corridor)
         if self.lockstep.on_setpoint(t, problem is None):
             self.hold_timer.cancel()
             self.step_timer.reset()

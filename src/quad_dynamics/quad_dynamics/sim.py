@@ -105,9 +105,22 @@ class QuadrotorSim:
         mean = nav.sensors.take_mean(self.t_ns) if isinstance(nav, InertialNavigation) else None
         return [mean] if mean else []
 
-    def set_setpoint(self, x: float, y: float, z: float, yaw: float) -> None:
-        """Position (world, m) and yaw (rad) target of the controller."""
+    def set_setpoint(self, x: float, y: float, z: float, yaw: float,
+                     corridor: tuple[str, tuple[float, float]] | None = None) -> None:
+        """Position (world, m) and yaw (rad) target of the controller; with the fused navigation,
+        anchored in the map to ``corridor`` (frame id, direction), the one it was placed in."""
         self.setpoint = (float(x), float(y), float(z), float(yaw))
+        if corridor is not None and isinstance(self.navigation, FusedNavigation):
+            self.navigation.anchor_setpoint(*corridor)
+
+    def target(self) -> tuple[float, float, float, float]:
+        """What the controller flies: the setpoint, shifted with the fused navigation's map since it came
+        (flight_computer.py)."""
+        if isinstance(self.navigation, FusedNavigation):
+            sx, sy = self.navigation.setpoint_shift
+            x, y, z, yaw = self.setpoint
+            return (x + sx, y + sy, z, yaw)
+        return self.setpoint
 
     def specific_force(self, s, omega) -> tuple[float, float, float]:
         """What an accelerometer measures in {B}: the rotor force over the mass (eq. 2.5 without gravity)."""
@@ -117,7 +130,7 @@ class QuadrotorSim:
 
     def step(self, n: int = 1) -> None:
         """Advance n physics steps: estimate, control, motors, one RK4 step each."""
-        rk4, ctrl, sp, dt = self.model.rk4, self.controller.rotor_speeds, self.setpoint, self.dt
+        rk4, ctrl, sp, dt = self.model.rk4, self.controller.rotor_speeds, self.target(), self.dt
         estimate = self.navigation.estimate
         alpha = self._lag_alpha
         s, omega, peak = self.state, self.omega, self.peak_omega
