@@ -6,7 +6,7 @@ planner_node:
     stop_distance_m: 2.5        # end wall closer than this (last corridor): hold, mission complete, metres
     align_deg: 5.0              # after the turn: advance (and trust the end-wall distance) once the yaw is this close, degrees
     centre_first_m: 0.02        # a corridor's first advance (at the start; after the turn, once facing the new corridor) waits until the vehicle is this near its centre line as a corridor pose placed it: leaving the junction off the new line cuts the corner by the offset, metres
-    centre_first_holds: 3       # that wait lasts at most this many vision updates
+    centre_first_holds: 3       # that wait lasts at most this many vision updates once the centre line is measured (as many if it never is)
     heading_source: vision      # vision: advance along the vanishing-point corridor axis (eq. 4.1) | odometry: along the odometry frame's axes
     lateral_source: vision      # vision: setpoint pulled to the centre line of /vp_attitude/corridor | odometry: no lateral correction (the seed)
     turn_trigger: vision        # vision: end-wall distance of /vp_attitude/corridor | range: /range/front

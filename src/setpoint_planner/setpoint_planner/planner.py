@@ -69,6 +69,7 @@ class CorridorPlanner:
     outliers_in_row: int = 0
     centred: bool = False              # the vehicle reached this corridor's centre line (its first advance is made)
     centre_holds: int = 0              # vision updates this corridor waited for it
+    centre_holds_measured: int = 0     # of them, those with its centre line measured
 
     def __post_init__(self) -> None:
         if self.phase is None:
@@ -154,17 +155,22 @@ class CorridorPlanner:
     def _waits_on_centre_line(self, position: np.ndarray) -> bool:
         """With lateral_source 'vision': True while a corridor's first advance (at the start; after
         the turn, once facing the new corridor) waits, the setpoint on its centre line, for the
-        vehicle to come within centre_first_m of it as a corridor pose placed it, for
-        centre_first_holds vision updates at most. In the junction the vehicle is on the first
-        corridor's centre line whatever its offset from the new one: moving off along the new one
-        from there cuts the corner by that offset. At the start it waits for the vision's first
-        centre line instead of accelerating away on the inertial estimate alone."""
+        vehicle to come within centre_first_m of it as a corridor pose placed it: for
+        centre_first_holds vision updates at most once the line is measured (the first after the
+        turn often comes two updates after the vehicle faces the corridor), as many if it never is.
+        In the junction the vehicle is on the first corridor's centre line whatever its offset from
+        the new one: moving off along the new one from there cuts the corner by that offset. At the
+        start it waits for the vision's first centre line instead of accelerating away on the
+        inertial estimate alone."""
         if self.centred or self.params.lateral_source != "vision":
             return False
         self._centre()
         offset = abs(float(self.axes()[1] @ (position - self.centre_line))) if self.centre_measured else math.inf
         self.centre_holds += 1
-        if offset <= self.params.centre_first_m or self.centre_holds > self.params.centre_first_holds:
+        self.centre_holds_measured += self.centre_measured
+        limit = self.params.centre_first_holds
+        waited = self.centre_holds_measured if self.centre_measured else self.centre_holds
+        if offset <= self.params.centre_first_m or waited > limit:
             self.centred = True
             return False
         self.counters.holds_centring += 1
@@ -262,7 +268,7 @@ class CorridorPlanner:
         self.end_wall, self.end_sightings = None, 0
         self.centre_line = self.setpoint.copy()
         self.centre_measured, self.centre_drift = False, 0.0
-        self.centred, self.centre_holds = False, 0
+        self.centred, self.centre_holds, self.centre_holds_measured = False, 0, 0
 
     def _current(self) -> Setpoint:
         return Setpoint(self.setpoint.copy(), self.yaw)

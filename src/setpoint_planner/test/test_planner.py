@@ -320,6 +320,19 @@ def test_the_wait_after_the_turn_ends_after_centre_first_holds_updates():
     assert planner.counters.holds_centring == 3
 
 
+def test_the_wait_after_the_turn_counts_its_updates_from_the_first_centre_line():
+    """The new corridor's centre line comes only with the third update after the vehicle faces it
+    (0.2 m off): the wait holds three updates from that one, then advances."""
+    planner, R = turned_planner()
+    ys = []
+    for lateral in (None, None, 0.2, 0.2, 0.2, 0.2, 0.2):
+        sp = planner.advance_setpoint(np.array([38.6, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0,
+                                      fix(lateral, 29.0, along=(0.0, 1.0, 0.0)))
+        ys.append(sp.position[1])
+    assert ys == pytest.approx([0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 2.0])
+    assert planner.counters.holds_centring == 5
+
+
 def test_the_start_waits_for_the_first_centre_line():
     """The first two frames carry no centre line: the vehicle holds; the third places it 1 cm away: it advances."""
     planner = CorridorPlanner(params(lateral="vision", trigger="vision"))
