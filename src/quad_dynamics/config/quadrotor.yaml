@@ -104,7 +104,8 @@ fused_filter:
   initial_position_m: 0.001      # sigma of the start position (world's origin: the start is known), m
   initial_velocity_mps: 0.01     # sigma of the start velocity (hovering), m/s
   initial_yaw_rad: 0.001         # sigma of the start yaw (world's x: along the first corridor), rad
-  vision_attitude_scale: 0.06    # multiplies /vp_attitude/pose_cov's orientation covariance, whose sigma is about four times the errors' (replayed sweep of 10 two_corridors flights: at 0.06 the NEES of yaw and lateral inside their 95 % bounds at 91-99 % of the vision instants in every flight, means 0.29-0.67 and 0.53-1.41; at 0.25, 89-97 %, means 0.14-0.49 and 0.45-1.23)
+  vision_attitude_scale: 0.06    # multiplies /vp_attitude/pose_cov's orientation covariance (its yaw part: vision_tilt_scale below), whose sigma is about four times the errors' (replayed sweep of 10 two_corridors flights: at 0.06 the NEES of yaw and lateral inside their 95 % bounds at 91-99 % of the vision instants in every flight, means 0.29-0.67 and 0.53-1.41; at 0.25, 89-97 %, means 0.14-0.49 and 0.45-1.23)
+  vision_tilt_scale: 1.0          # multiplies its roll and pitch part instead (about the world's x and y): their errors are 0.21-0.25 of its sigma frame by frame, but correlated over frames (lag-1 up to 0.4), and a tilt held 1 mrad off for seconds slides the vehicle sideways at 2 cm/s (g times the tilt, which the accelerometer bias cannot follow); at 1.0 the filter leans on the flow for the tilt (replayed 10 two_corridors flights: their largest prior error from the own centre line 0.016-0.041 m, at 0.06 0.019-0.036; p95 0.018 against 0.020)
   vision_corridor_scale: 1.0     # multiplies /vp_attitude/corridor's variances (lateral offset, end wall)
   gate_chi2: [10.83, 13.82, 16.27]  # innovation gates by dimension 1, 2, 3: chi-square at p = 0.999
   history_s: 1.0                 # how far back a late vision measurement can still be fused at its stamp, s

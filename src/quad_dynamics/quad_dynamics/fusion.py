@@ -100,6 +100,8 @@ class NavigationFilter:
         self.pending: list[tuple[int, int, VisionAttitude | VisionCorridor]] = []
         flow_var, range_var = spec.flow_noise_density**2 / self.dt, spec.range_noise_density**2 / self.dt
         self._sensor_noise = np.diag([flow_var, flow_var, range_var])
+        tilt, yaw = math.sqrt(settings.vision_tilt_scale), math.sqrt(settings.vision_attitude_scale)
+        self._attitude_scale = np.outer([tilt, tilt, yaw], [tilt, tilt, yaw])
         keep = max(1, math.ceil(max(settings.history_s * 1e9, latency_ns) / period_ns)) + 1
         self._keep = keep
         self.history: list[tuple[int, object, PeriodSample | None]] = [(t0_ns, eskf.snapshot(), None)]
@@ -191,7 +193,7 @@ class NavigationFilter:
             H = np.zeros((3, self.f.n))
             H[:, TH] = np.eye(3)
             r = log_so3(m.R_world_base @ self.f.x.R.T)
-            ok = self.f.update(r, H, m.cov_world * self.settings.vision_attitude_scale)[0].accepted
+            ok = self.f.update(r, H, m.cov_world * self._attitude_scale)[0].accepted
             self._count(ATTITUDE, ok)
             self.vision_log.append((m.t_ns, ATTITUDE, ok))
             return

@@ -157,6 +157,7 @@ class FusionSettings:
     initial_velocity_mps: float
     initial_yaw_rad: float
     vision_attitude_scale: float
+    vision_tilt_scale: float
     vision_corridor_scale: float
     gate_chi2: list[float]
     history_s: float
