@@ -143,7 +143,9 @@ class CorridorPlanner:
         line is carried along the drift its last two poses showed (the odometry's drift moves it in the
         odometry frame) to drift_lead vision updates after this one: the setpoint holds for a whole
         update while the odometry keeps drifting. Over missed poses, by one update more at most: the
-        drift stays correlated over about one update (lag-1 correlation 0.2-0.8 in mems)."""
+        drift stays correlated over about one update (lag-1 correlation 0.2-0.8 in mems). The fused
+        navigation's centre line does not drift in its frame: its map moves with its estimate, and the
+        flight computer carries the setpoint along (params.centre_drifts False)."""
         if self.params.lateral_source == "vision" and self.centre_line is not None:
             lateral = self.axes()[1]
             centre = self.centre_line
@@ -218,7 +220,7 @@ class CorridorPlanner:
             if jump and self.outliers_in_row < OUTLIERS_TO_REANCHOR:
                 self.counters.corridor_outliers += 1
             else:
-                if self.centre_measured and not jump:
+                if self.centre_measured and not jump and self.params.centre_drifts:
                     moved = float(left @ (centre - self.centre_line))
                     self.centre_drift = moved / (self.counters.updates - self.centre_update)
                 self.centre_line, self.centre_measured, self.outliers_in_row = centre, True, 0

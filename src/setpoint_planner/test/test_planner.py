@@ -1,4 +1,6 @@
 """Planner core: eqs. 4.1/4.2 on synthetic rotations, the z freeze, the turn, the fallback, the stop."""
+import dataclasses
+
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
@@ -214,6 +216,19 @@ def test_the_centre_line_is_carried_along_the_drift_of_the_last_two_poses():
     assert sp.position[1] == pytest.approx(0.08 + 1.5 * 0.04, abs=1e-9)  # one update more at most
     sp = planner.advance_setpoint(np.array([4.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, fix(-0.2))
     assert planner.centre_drift == pytest.approx(0.04) and sp.position[1] == pytest.approx(0.22, abs=1e-9)
+
+
+def test_the_navigations_centre_line_is_not_carried_along_a_drift():
+    """The same poses from the fused navigation's map (centre_drifts False): the map moved, the
+    odometry with it; the setpoint goes on the latest centre line itself."""
+    planner = CorridorPlanner(dataclasses.replace(params(lateral="vision", drift_lead=0.5), centre_drifts=False))
+    R = np.eye(3)
+    for k in range(3):
+        sp = planner.advance_setpoint(np.array([float(k), 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0,
+                                      fix(-0.04 * k))
+    assert planner.centre_drift == 0.0 and sp.position[1] == pytest.approx(0.08, abs=1e-9)
+    sp = planner.advance_setpoint(np.array([3.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, None)
+    assert sp.position[1] == pytest.approx(0.08, abs=1e-9)
 
 
 def test_an_end_wall_seen_once_takes_no_turn():
