@@ -205,7 +205,8 @@ class NavigationFilter:
                                      None if m.corridor == REFERENCE_CORRIDOR else f"centre:{m.corridor}", -1.0)
             self.vision_log.append((m.t_ns, LATERAL, ok))
         if math.isfinite(m.end) and m.end_var >= 0.0:
-            ok = self._corridor_line(END_WALL, -d, m.end, m.end_var * scale, f"end:{m.corridor}", 1.0)
+            ok = self._corridor_line(END_WALL, -d, m.end, m.end_var * self.settings.vision_end_wall_scale,
+                                     f"end:{m.corridor}", 1.0)
             self.vision_log.append((m.t_ns, END_WALL, ok))
 
     def _corridor_line(self, kind: str, a: np.ndarray, z: float, var: float, landmark: str | None,

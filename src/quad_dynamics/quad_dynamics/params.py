@@ -159,6 +159,7 @@ class FusionSettings:
     vision_attitude_scale: float
     vision_tilt_scale: float
     vision_corridor_scale: float
+    vision_end_wall_scale: float
     gate_chi2: list[float]
     history_s: float
 

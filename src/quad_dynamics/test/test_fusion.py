@@ -18,7 +18,8 @@ from quad_dynamics.state import EULER, N_STATE, POSITION, YAW, Y
 
 V = load_vehicle()
 MEMS = load_profile("mems")
-SETTINGS = replace(load_fusion(), vision_attitude_scale=1.0, vision_corridor_scale=1.0)  # exact synthetic covariances
+SETTINGS = replace(load_fusion(), vision_attitude_scale=1.0, vision_tilt_scale=1.0,
+                   vision_corridor_scale=1.0, vision_end_wall_scale=1.0)  # exact synthetic covariances
 DT = 0.001
 T_CAM = (0.0, 0.0, -0.10)
 REST = [1.0, 0.0, 1.5, 0.3] + [0.0] * (N_STATE - 4)
