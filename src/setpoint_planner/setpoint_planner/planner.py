@@ -170,9 +170,8 @@ class CorridorPlanner:
         offset = abs(float(self.axes()[1] @ (position - self.centre_line))) if self.centre_measured else math.inf
         self.centre_holds += 1
         self.centre_holds_measured += self.centre_measured
-        limit = self.params.centre_first_holds
         waited = self.centre_holds_measured if self.centre_measured else self.centre_holds
-        if offset <= self.params.centre_first_m or waited > limit:
+        if offset <= self.params.centre_first_m or waited > self.params.centre_first_holds:
             self.centred = True
             return False
         self.counters.holds_centring += 1
