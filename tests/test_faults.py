@@ -94,10 +94,12 @@ def _child(pid: int, name: str) -> int | None:
 
 
 def test_a_hung_renderer_times_out_is_killed_and_listed_and_its_povray_sleeps(tmp_path):
-    # 3 s per timed-out hold: the run (about ten holds to the failsafe's landing) outlasts the wait
-    # for POV-Ray to end its frame (with 0.5 s, a loaded machine ended the run, and POV-Ray, first)
+    # 3 s per timed-out hold: the run (the holds from the stop to the failsafe, 5 s of sim) outlasts the
+    # wait for POV-Ray to end its frame (with 0.5 s, a loaded machine ended the run, and POV-Ray, first);
+    # 14 s of sim keep those holds inside the run for a stop as late as t = 9 s (at 8 s, one at t = 5 s
+    # left two)
     env = sim_env(tmp_path)
-    proc = subprocess.Popen([SIM, *SMALL, "--duration", "8", "--out", str(tmp_path / "bags"), "--name", "hung",
+    proc = subprocess.Popen([SIM, *SMALL, "--duration", "14", "--out", str(tmp_path / "bags"), "--name", "hung",
                              "--param", "dynamics_node:lockstep_timeout_s:=3.0"],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env)
     try:
