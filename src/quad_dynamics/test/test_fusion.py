@@ -204,26 +204,31 @@ def test_the_corridor_pose_from_an_earlier_camera_places_the_updated_map():
 
 
 def test_a_setpoint_anchored_in_the_map_keeps_its_offsets_from_the_moved_centre_line_and_end_wall():
-    """The second corridor (+y) in the map; a setpoint placed there; a later corridor pose moves the
-    centre line (x = -l) and the end wall (y = l): the controller's target moves with them, so its
-    offsets from both are the planner's. Another corridor's landmarks, or none, move nothing."""
+    """The second corridor (+y) in the map; later corridor poses move its centre line (x = -l) and
+    end wall (y = l). A setpoint placed in the first corridor (no landmark of its own) stays put; one
+    placed in the second moves with them, so its offsets from both are the planner's."""
     sim = QuadrotorSim(V, load_gains("improved"), start=tuple(REST[:4]), dt_s=DT, profile=MEMS,
                        filter_gains=load_filter(), fusion=options(), seed=5)
     second, direction = "corridor_+y", (0.0, 1.0)
-    sim.step(1000)
     nav = sim.navigation
+
+    def landmarks() -> tuple[float, float]:
+        return nav.filter.landmarks()[f"centre:{second}"], nav.filter.landmarks()[f"end:{second}"]
+
+    sim.step(1000)
     nav.vision(VisionCorridor(sim.t_ns, second, direction, 0.02, 0.01**2, 6.0, 0.05**2))
     nav.fuse_due_vision()
-    sim.set_setpoint(1.1, 0.5, 1.5, math.pi / 2, (second, direction))
-    sim.set_setpoint(1.1, 0.5, 1.5, math.pi / 2, (REFERENCE_CORRIDOR, (1.0, 0.0)))
-    assert sim.target() == sim.setpoint
-    sim.set_setpoint(1.1, 0.5, 1.5, math.pi / 2, (second, direction))
-    line, wall = (nav.filter.landmarks()[f"{k}:{second}"] for k in ("centre", "end"))
-    sim.step(1000)
-    nav.vision(VisionCorridor(sim.t_ns, second, direction, -0.03, 0.005**2, 5.9, 0.01**2))
-    sim.step(10)
-    moved_line, moved_wall = (nav.filter.landmarks()[f"{k}:{second}"] for k in ("centre", "end"))
-    assert abs(moved_line - line) > 2e-4 and abs(moved_wall - wall) > 4e-3  # both moved
-    x, y, _, _ = sim.target()
-    assert abs((x + moved_line) - (1.1 + line)) < 1e-12  # the offset from the centre line x = -l
-    assert abs((moved_wall - y) - (wall - 0.5)) < 1e-12  # the distance to the end wall y = l
+    for corridor, lateral, end in (((REFERENCE_CORRIDOR, (1.0, 0.0)), -0.03, 5.9), ((second, direction), 0.01, 5.8)):
+        sim.set_setpoint(1.1, 0.5, 1.5, math.pi / 2, corridor)
+        line, wall = landmarks()
+        sim.step(1000)
+        nav.vision(VisionCorridor(sim.t_ns, second, direction, lateral, 0.005**2, end, 0.01**2))
+        sim.step(10)
+        moved_line, moved_wall = landmarks()
+        assert abs(moved_line - line) > 2e-4 and abs(moved_wall - wall) > 2e-3  # both moved
+        x, y, _, _ = sim.target()
+        if corridor[0] == REFERENCE_CORRIDOR:
+            assert (x, y) == (1.1, 0.5)
+        else:
+            assert abs((x + moved_line) - (1.1 + line)) < 1e-12  # the offset from the centre line x = -l
+            assert abs((moved_wall - y) - (wall - 0.5)) < 1e-12  # the distance to the end wall y = l
