@@ -93,6 +93,16 @@ def _child(pid: int, name: str) -> int | None:
     return None
 
 
+def _kill_stopped_renderer(pid: int | None) -> None:
+    """A failed run leaves the stopped render node behind (its POV-Ray spun 2.5 h once): kill it, if
+    it is still that node (POV-Ray dies with it, by its parent-death signal)."""
+    try:
+        if pid is not None and b"render_node" in Path(f"/proc/{pid}/cmdline").read_bytes():
+            os.kill(pid, signal.SIGKILL)
+    except (FileNotFoundError, ProcessLookupError):
+        pass
+
+
 def test_a_hung_renderer_times_out_is_killed_and_listed_and_its_povray_sleeps(tmp_path):
     # 3 s per timed-out hold: the run (the holds from the stop to the failsafe, 5 s of sim) outlasts the
     # wait for POV-Ray to end its frame (with 0.5 s, a loaded machine ended the run, and POV-Ray, first);
@@ -102,6 +112,7 @@ def test_a_hung_renderer_times_out_is_killed_and_listed_and_its_povray_sleeps(tm
     proc = subprocess.Popen([SIM, *SMALL, "--duration", "14", "--out", str(tmp_path / "bags"), "--name", "hung",
                              "--param", "dynamics_node:lockstep_timeout_s:=3.0"],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env)
+    pid = None
     try:
         pid = int(wait_for_line(proc, r"started render_node \(pid (\d+)\)", 120)[1])
         wait_for_line(proc, r"started dynamics_node", 120)
@@ -126,6 +137,7 @@ def test_a_hung_renderer_times_out_is_killed_and_listed_and_its_povray_sleeps(tm
     finally:
         if proc.poll() is None:
             proc.kill()
+        _kill_stopped_renderer(pid)
     summary = json.loads((tmp_path / "bags" / "hung" / "summary.json").read_text())
     assert summary["lockstep_timeouts"] >= 3
     assert summary["nodes_killed_at_shutdown"] == ["render_node"]
