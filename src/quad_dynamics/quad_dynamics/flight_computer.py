@@ -23,7 +23,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .eskf import N_CORE
 from .fusion import NavigationFilter, VisionAttitude, VisionCorridor, start_filter
 from .imu import PeriodSample, Sensors
 from .model import quaternion
@@ -75,33 +74,29 @@ class FusedNavigation:
                                        options.t_cam)
         self.samples: list[PeriodSample] = []  # the periods since the node last took them
         self.setpoint_shift = (0.0, 0.0)  # how far the anchored setpoint's corridor moved (x, y, world), m
-        self._anchor: tuple[tuple[float, float], list[float]] | None = None
-        self._anchor_names: tuple[str, str] = ("", "")
+        self._anchor: tuple[tuple[str, str], tuple[float, float], list[float]] | None = None  # names, direction, values
         self._i = 0
         self._reset()
 
     def anchor_setpoint(self, corridor: str, direction: tuple[float, float]) -> None:
         """Tie the setpoint given now to the map as it stands: to the centre line and the end wall of
         ``corridor`` (its direction in the world), those of them the map holds."""
-        self._anchor_names = (f"centre:{corridor}", f"end:{corridor}")
-        self._anchor = (direction, self._anchor_landmarks())
+        names = (f"centre:{corridor}", f"end:{corridor}")
+        self._anchor = (names, direction, self._landmarks(names))
         self.setpoint_shift = (0.0, 0.0)
 
-    def _anchor_landmarks(self) -> list[float]:
-        f = self.filter.f
-        out = []
-        for name in self._anchor_names:
-            i = f.index(name)
-            out.append(math.nan if i is None else float(f.x.landmarks[i - N_CORE]))
-        return out
+    def _landmarks(self, names: tuple[str, str]) -> list[float]:
+        """The map's values of these landmarks (NaN for one it lacks)."""
+        landmarks = self.filter.landmarks()
+        return [float(landmarks.get(name, math.nan)) for name in names]
 
     def _shift_setpoint(self) -> None:
         """The anchored setpoint's shift: the centre line's move along the corridor's left normal, the
         end wall's along its direction (a landmark the map lacked at the anchor moves nothing)."""
         if self._anchor is None:
             return
-        (dx, dy), before = self._anchor
-        across, along = (b - a if math.isfinite(a) else 0.0 for a, b in zip(before, self._anchor_landmarks()))
+        names, (dx, dy), before = self._anchor
+        across, along = (b - a if math.isfinite(a) else 0.0 for a, b in zip(before, self._landmarks(names)))
         self.setpoint_shift = (-dy * across + dx * along, dx * across + dy * along)
 
     def vision(self, m: VisionAttitude | VisionCorridor) -> None:
