@@ -4,6 +4,7 @@ planner_node:
     altitude_m: 1.5             # held altitude z*, metres
     turn_distance_m: 2.5        # end wall closer than this (first corridor): take the turn, metres
     stop_distance_m: 2.5        # end wall closer than this (last corridor): hold, mission complete, metres
+    turn_yaw_within_m: 0.15     # at the turn, the yaw to the new corridor is commanded once the vehicle is this near the turn point (stopped there): braking while it yawed slid it up to 5 cm across the corridor, metres
     align_deg: 5.0              # after the turn: advance (and trust the end-wall distance) once the yaw is this close, degrees
     centre_first_m: 0.02        # a corridor's first advance (at the start; after the turn, once facing the new corridor) waits until the vehicle is this near its centre line as a corridor pose placed it: leaving the junction off the new line cuts the corner by the offset, metres
     centre_first_holds: 3       # that wait lasts at most this many vision updates once the centre line is measured (as many if it never is)

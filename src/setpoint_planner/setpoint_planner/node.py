@@ -60,6 +60,7 @@ class PlannerNode(Node):
         self.planner = CorridorPlanner(PlannerParams(
             step_m=p["step_m"], altitude_m=p["altitude_m"], turn_distance_m=p["turn_distance_m"],
             stop_distance_m=p["stop_distance_m"], turn=scene.turn, turn_offset_m=scene.width / 2,
+            turn_yaw_within_m=p["turn_yaw_within_m"],
             align_deg=p["align_deg"], heading_source=p["heading_source"], lateral_source=p["lateral_source"],
             turn_trigger=p["turn_trigger"], centre_jump_m=p["centre_jump_m"],
             drift_lead=p["drift_lead"], end_wall_range_m=p["end_wall_range_m"], centre_first_m=p["centre_first_m"],

@@ -54,7 +54,8 @@ class CorridorPlanner:
 
     params: PlannerParams
     setpoint: np.ndarray | None = None
-    yaw: float = 0.0
+    yaw: float = 0.0                   # the heading to face (after the turn decision: the new corridor's)
+    yaw_held: float | None = None      # the heading commanded instead until the vehicle stops at the turn point
     phase: Phase | None = None
     R_world_corridor: np.ndarray | None = None
     aligned: bool = True
@@ -122,6 +123,7 @@ class CorridorPlanner:
             return self._current()
         if not self.aligned:
             self._centre()  # the hold at the turn follows the new corridor's centre line once seen
+            self._yaw_at_turn_point(position)
             return self._current()
         if self._waits_on_centre_line(position):
             return self._current()
@@ -246,6 +248,13 @@ class CorridorPlanner:
         if not self.centre_measured:
             self.centre_line = self.setpoint.copy()
 
+    def _yaw_at_turn_point(self, position: np.ndarray) -> None:
+        """The yaw to the new corridor is commanded once the vehicle is within turn_yaw_within_m of
+        the turn point: braking while it yaws tilts the braking thrust across the corridor (the tilt
+        demands lag the turning frame {V}, eq. C.6), which slid the vehicle 5 cm sideways."""
+        if self.yaw_held is not None and np.hypot(*(position - self.setpoint)[:2]) <= self.params.turn_yaw_within_m:
+            self.yaw_held = None
+
     def _distance_ahead(self, position: np.ndarray, range_front: float) -> float:
         """To the end wall: the front range, or the vision's end wall (inf before END_WALL_SIGHTINGS)."""
         if self.params.turn_trigger == "range":
@@ -255,13 +264,15 @@ class CorridorPlanner:
         return float(self.axes()[0] @ (self.end_wall - position))
 
     def _take_turn(self, position: np.ndarray, ahead: float) -> None:
-        """Put the setpoint on the next corridor's centre line, turn the yaw by 90 deg and switch axis
-        (seed §5.3). The advance along the new axis waits until the vehicle faces it: the corner is
-        not cut, and the front range looks down the new corridor before it can end the mission."""
+        """Put the setpoint on the next corridor's centre line, turn the yaw by 90 deg once the vehicle
+        holds there and switch axis (seed §5.3). The advance along the new axis waits until the
+        vehicle faces it: the corner is not cut, and the front range looks down the new corridor
+        before it can end the mission."""
         forward = self.axes()[0]
         along = float(forward @ (position - self.setpoint)) + ahead - self.params.turn_offset_m
         self.setpoint = self.setpoint + along * forward
         turned = self.R_world_corridor @ self.corridor_axis_after_turn()
+        self.yaw_held = self.yaw
         self.yaw = float(np.arctan2(turned[1], turned[0]))
         self.turn_position = np.asarray(position, dtype=float).copy()
         self.phase = Phase.LAST_CORRIDOR
@@ -270,6 +281,7 @@ class CorridorPlanner:
         self.centre_line = self.setpoint.copy()
         self.centre_measured, self.centre_drift = False, 0.0
         self.centred, self.centre_holds, self.centre_holds_measured = False, 0, 0
+        self._yaw_at_turn_point(position)
 
     def _current(self) -> Setpoint:
-        return Setpoint(self.setpoint.copy(), self.yaw)
+        return Setpoint(self.setpoint.copy(), self.yaw if self.yaw_held is None else self.yaw_held)

@@ -19,7 +19,7 @@ R_BASE_CAM = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
 
 def params(turn="left", heading="vision", lateral="odometry", trigger="range", drift_lead=0.0, holds=3):
     return PlannerParams(step_m=1.0, altitude_m=1.5, turn_distance_m=2.5, stop_distance_m=2.5,
-                         turn=turn, turn_offset_m=1.2, align_deg=15.0,
+                         turn=turn, turn_offset_m=1.2, turn_yaw_within_m=0.15, align_deg=15.0,
                          heading_source=heading, lateral_source=lateral, turn_trigger=trigger,
                          centre_jump_m=0.5, drift_lead=drift_lead, end_wall_range_m=8.0, centre_first_m=0.02,
                          centre_first_holds=holds)
@@ -93,12 +93,17 @@ def test_turn_puts_the_setpoint_on_the_next_centre_line_and_switches_axis(turn, 
     sp = planner.advance_setpoint(np.array([37.8, 0.0, 1.5]), R_wb, R_BASE_CAM, vision, 2.2)
     assert planner.phase is Phase.LAST_CORRIDOR
     np.testing.assert_allclose(sp.position, [38.8, 0.0, 1.5], atol=1e-9)
-    assert np.degrees(sp.yaw) == pytest.approx(sign * 90.0)
     np.testing.assert_allclose(planner.turn_position, [37.8, 0.0, 1.5])
-    # Still facing the old end wall (1.5 m away, under the stop distance): hold, no stop.
-    sp = planner.advance_setpoint(np.array([38.5, 0.0, 1.5]), R_wb, R_BASE_CAM, vision, 1.5)
-    assert planner.phase is Phase.LAST_CORRIDOR
-    np.testing.assert_allclose(sp.position, [38.8, 0.0, 1.5], atol=1e-9)
+    # Still facing the old end wall (1.5 m away, under the stop distance): hold, no stop; the yaw
+    # waits until the vehicle is within 0.15 m of the turn point (0.3 m here: still braking).
+    yaws = []
+    for x, ahead in ((37.8, 2.2), (38.5, 1.5), (38.7, 1.3)):
+        if x > 37.8:
+            sp = planner.advance_setpoint(np.array([x, 0.0, 1.5]), R_wb, R_BASE_CAM, vision, ahead)
+        yaws.append(np.degrees(sp.yaw))
+        assert planner.phase is Phase.LAST_CORRIDOR
+        np.testing.assert_allclose(sp.position, [38.8, 0.0, 1.5], atol=1e-9)
+    assert yaws == pytest.approx([0.0, 0.0, sign * 90.0])
     # Facing the new corridor (within 15 deg): the advance follows the new axis.
     R_turned = Rotation.from_euler("z", sign * np.radians(80.0)).as_matrix()
     sp = planner.advance_setpoint(np.array([38.8, 0.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned), 30.0)

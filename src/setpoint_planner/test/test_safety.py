@@ -15,6 +15,7 @@ MARGIN, TURN_M = 0.8, 2.5
 def safe(lateral="vision", trigger="vision", heading="vision", max_fallbacks=2) -> SafePlanner:
     planner = CorridorPlanner(PlannerParams(
         step_m=1.0, altitude_m=1.5, turn_distance_m=TURN_M, stop_distance_m=TURN_M, turn="left", turn_offset_m=1.2,
+        turn_yaw_within_m=0.15,
         align_deg=15.0, heading_source=heading, lateral_source=lateral, turn_trigger=trigger, centre_jump_m=0.5,
         drift_lead=0.0, end_wall_range_m=8.0, centre_first_m=0.02, centre_first_holds=3))
     return SafePlanner(planner, SafetyParams(wall_margin_m=MARGIN, vision_timeout_s=5.0, landing_rate_mps=0.3,
