@@ -42,6 +42,9 @@ def test_a_vision_outage_replayed_grows_the_covariance_and_recovers(tmp_path):
     assert r["first_after_s"] == 5.0 and "attitude" in r["first_after_accepted"]
     assert r["yaw_5s_after_deg"] < 0.2 and r["lateral_5s_after_m"] < 0.03
     assert r["yaw_rms_5_10s_after_deg"] < 0.2 and r["lateral_rms_5_10s_after_m"] < 0.03
+    # the same window without the outage (after the turn: the world lateral error carries the first
+    # corridor's along-track error)
+    assert 0.0 < r["yaw_rms_5_10s_without_deg"] < 0.2 and 0.0 < r["lateral_rms_5_10s_without_m"] < 0.1
 
 
 def test_the_recorded_errors_are_the_fused_filters(tmp_path):

@@ -40,7 +40,8 @@ class NavigationErrors:
     def summary(self) -> dict[str, float]:
         """The targets' figures: max |yaw error|, p95 |lateral error|, and per NEES its mean over the
         vision instants and the fraction of them inside the 95 % bounds."""
-        v = self.at_vision & np.isfinite(self.nees_yaw) & np.isfinite(self.nees_lateral)  # t = 0: no variance yet
+        # not t = 0: the start pose defines world, its error is 0 by construction (NEES 0, below the bounds)
+        v = self.at_vision & (self.t > 0.0) & np.isfinite(self.nees_yaw) & np.isfinite(self.nees_lateral)
         out = {"odom_yaw_error_max_deg": float(np.max(np.abs(self.yaw_deg))),
                "odom_lateral_error_p95_m": float(np.percentile(np.abs(self.lateral_m), 95)),
                "vision_instants": int(v.sum())}

@@ -11,7 +11,7 @@ ground truth (navigation_errors.py), one line per setting. ``--drop-vision START
 seconds) replays a vision outage: no vision measurement stamped in [START, END) is fused, and
 the report says how the covariance grew, whether the first frame after the gap was accepted,
 and the errors 5 s after it (at that vision instant, and their RMS over the 5 s from there)
-against their RMS over the 5 s before it. The vision's measurements are the recorded
+against their RMS over the 5 s before it and over the same 5 s in the flight itself. The vision's measurements are the recorded
 ones: a replay does not close the loop.
 """
 from __future__ import annotations
@@ -106,7 +106,19 @@ def outage(log: NavigationLog, odom: dict[int, OdomRecord], nav: NavigationFilte
             "lateral_rms_before_m": float(np.sqrt(np.mean(e.lateral_m[before] ** 2))),
             "lateral_5s_after_m": float(np.abs(e.lateral_m[after]).max()) if after.any() else None,
             "yaw_rms_5_10s_after_deg": float(np.sqrt(np.mean(e.yaw_deg[later] ** 2))) if later.any() else None,
-            "lateral_rms_5_10s_after_m": float(np.sqrt(np.mean(e.lateral_m[later] ** 2))) if later.any() else None}
+            "lateral_rms_5_10s_after_m": float(np.sqrt(np.mean(e.lateral_m[later] ** 2))) if later.any() else None,
+            **without_outage(log, end_s + 5.0, end_s + 10.0)}
+
+
+def without_outage(log: NavigationLog, start_s: float, end_s: float) -> dict:
+    """The RMS errors at the vision instants of [start_s, end_s) in the flight itself (its /odom,
+    no outage): what the filter holds there anyway, like for like with the outage's recovery."""
+    e = navigation_errors(log)
+    window = e.at_vision & (e.t >= start_s) & (e.t < end_s)
+    if not window.any():
+        return {"yaw_rms_5_10s_without_deg": None, "lateral_rms_5_10s_without_m": None}
+    return {"yaw_rms_5_10s_without_deg": float(np.sqrt(np.mean(e.yaw_deg[window] ** 2))),
+            "lateral_rms_5_10s_without_m": float(np.sqrt(np.mean(e.lateral_m[window] ** 2)))}
 
 
 def flight_settings(log: NavigationLog) -> tuple[FusionSettings, InertialSensors, int]:
