@@ -12,8 +12,8 @@ from rosbags.typesys import Stores, get_typestore
 
 from fisheye_camera import contract
 
-from .fusion import VisionAttitude, VisionCorridor
 from .imu import PeriodSample
+from .measurements import VisionAttitude, VisionCorridor
 from .vision_inputs import period_sample, stamp_of, vision_attitude, vision_corridor
 
 TOPICS = (contract.IMU, contract.FLOW, contract.RANGE_DOWN, contract.VP_POSE_COV, contract.VP_CORRIDOR,

@@ -23,8 +23,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .fusion import NavigationFilter, VisionAttitude, VisionCorridor, start_filter
+from .fusion import NavigationFilter, start_filter
 from .imu import PeriodSample, Sensors
+from .measurements import VisionAttitude, VisionCorridor
 from .model import quaternion
 from .navigation import level_at_rest, rotation_of
 from .params import FusionSettings

@@ -21,47 +21,28 @@ Measurement models (state and Jacobians: eskf.py):
   camera's centre c = p + R t_cam: the lateral offset n.c - l_n and the end-wall distance
   l_e - d.c. The first corridor's centre line is the world's x axis (l_n = 0 by definition of
   ``world``); every other centre line, and every end wall, is a landmark of the map, added
-  when first seen. Corridors are told apart by the direction they run in. The corridor's
+  when first seen; an end wall only once two sightings in a row agree on it (within the 1-dof
+  gate): the vision picks an end wall from one frame, and a lone line across the corridor far
+  ahead, taken into the map, gated out the real end wall after it and stopped three of ten
+  flights 11-16 m early. (A centre line is settled over frames by the vision itself.)
+  Corridors are told apart by the direction they run in. The corridor's
   height is not fused: it is /odom's own height (the vision's metric cue), not a measurement.
 """
 from __future__ import annotations
 
 import bisect
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
 from .eskf import BG, N_CORE, P_, TH, V_, ErrorStateFilter, Nominal, ProcessNoise, log_so3, skew
 from .imu import PeriodSample
+from .measurements import VisionAttitude, VisionCorridor
 from .navigation import rotation_of
 from .params import FusionSettings, InertialSensors
 
 REFERENCE_CORRIDOR = "corridor_+x"
 ATTITUDE, LATERAL, END_WALL, FLOW, RANGE = "attitude", "lateral", "end_wall", "flow", "range"
-
-
-@dataclass(frozen=True)
-class VisionAttitude:
-    """R_world_base seen by the vision at its image's stamp, and its covariance about the world's axes."""
-
-    t_ns: int
-    R_world_base: np.ndarray
-    cov_world: np.ndarray
-
-
-@dataclass(frozen=True)
-class VisionCorridor:
-    """The corridor pose at its image's stamp: the corridor's frame id, its direction (world,
-    horizontal unit vector), lateral offset and end-wall distance with variances (NaN: unseen)."""
-
-    t_ns: int
-    corridor: str
-    direction: tuple[float, float]
-    lateral: float
-    lateral_var: float
-    end: float
-    end_var: float
 
 
 def start_filter(settings: FusionSettings, spec: InertialSensors, position, q_wxyz, g: float) -> ErrorStateFilter:
@@ -107,7 +88,8 @@ class NavigationFilter:
         self.history: list[tuple[int, object, PeriodSample | None]] = [(t0_ns, eskf.snapshot(), None)]
         kinds = (ATTITUDE, LATERAL, END_WALL, FLOW, RANGE)
         self.counters = {f"{k}_{a}": 0 for k in kinds for a in ("accepted", "rejected")}
-        self.counters.update(vision_too_old=0, landmarks=0)
+        self.counters.update(vision_too_old=0, landmarks=0, end_wall_unconfirmed=0)
+        self._sighting: dict[str, tuple[float, float]] = {}  # an end wall's last unconfirmed sighting (value, var)
         self.vision_log: list[tuple[int, str, bool]] = []  # (stamp, kind, accepted) of every vision update
 
     # --- the two calls ---------------------------------------------------------------------------
@@ -215,12 +197,26 @@ class NavigationFilter:
         landmark not in the map yet is added from z instead. True if fused or added."""
         h, H, J = self._line(a, landmark, sign)
         if landmark and self.f.index(landmark) is None:
-            self.f.add_landmark(landmark, (z - h) * sign, -sign * J, var)
+            value, value_var = (z - h) * sign, var + J @ self.f.P[:N_CORE, :N_CORE] @ J
+            if kind == END_WALL and not self._confirmed(landmark, value, value_var):
+                self.counters["end_wall_unconfirmed"] += 1
+                return False
+            self.f.add_landmark(landmark, value, -sign * J, var)
             self.counters["landmarks"] += 1
             return True
         ok = self.f.update([z - h], H, np.array([[var]]))[0].accepted
         self._count(kind, ok)
         return ok
+
+    def _confirmed(self, landmark: str, value: float, var: float) -> bool:
+        """Whether this sighting of a landmark not yet in the map agrees with the one before it
+        (the squared difference within the 1-dof gate of their summed variances); else it is kept
+        as the one the next must agree with."""
+        last = self._sighting.get(landmark)
+        if last is not None and (value - last[0]) ** 2 <= self.f.gate_chi2[1] * (var + last[1]):
+            return True
+        self._sighting[landmark] = (value, var)
+        return False
 
     def _line(self, a: np.ndarray, landmark: str | None, sign: float) -> tuple[float, np.ndarray, np.ndarray]:
         """h = a.c + sign l at the nominal state, its Jacobian H (1 x n; without the landmark's entry

@@ -11,8 +11,8 @@ ground truth (navigation_errors.py), one line per setting. ``--drop-vision START
 seconds) replays a vision outage: no vision measurement stamped in [START, END) is fused, and
 the report says how the covariance grew, whether the first frame after the gap was accepted,
 and the errors 5 s after it (at that vision instant, and their RMS over the 5 s from there)
-against their RMS over the 5 s before it and over the same 5 s in the flight itself. The vision's measurements are the recorded
-ones: a replay does not close the loop.
+against their RMS over the 5 s before it and over the same 5 s in the flight itself. The
+vision's measurements are the recorded ones: a replay does not close the loop.
 """
 from __future__ import annotations
 

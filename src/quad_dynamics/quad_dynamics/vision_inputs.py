@@ -14,8 +14,8 @@ from fisheye_camera import contract
 from fisheye_camera.messages import stamp_ns
 from fisheye_camera.mount import R_BASE_CAM
 
-from .fusion import VisionAttitude, VisionCorridor
 from .imu import PeriodSample
+from .measurements import VisionAttitude, VisionCorridor
 from .navigation import rotation_of
 
 

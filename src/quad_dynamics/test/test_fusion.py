@@ -8,8 +8,9 @@ from scipy.spatial.transform import Rotation
 
 from quad_dynamics.eskf import BG, exp_so3, inverse, log_so3
 from quad_dynamics.flight_computer import FusedNavigation, FusionOptions, quaternion_of
-from quad_dynamics.fusion import REFERENCE_CORRIDOR, VisionAttitude, VisionCorridor
+from quad_dynamics.fusion import REFERENCE_CORRIDOR
 from quad_dynamics.imu import Sensors
+from quad_dynamics.measurements import VisionAttitude, VisionCorridor
 from quad_dynamics.model import rotation_world_base
 from quad_dynamics.navigation import rotation_of
 from quad_dynamics.params import load_filter, load_fusion, load_gains, load_profile, load_vehicle
@@ -185,10 +186,11 @@ def test_the_corridor_pose_from_an_earlier_camera_places_the_updated_map():
     for _ in range(1000):
         nav.estimate(REST, None)
     end = 5.0
-    nav.vision(VisionCorridor(nav.filter.t_ns, REFERENCE_CORRIDOR, (1.0, 0.0), math.nan, -1.0, end, 0.05**2))
-    nav.fuse_due_vision()  # the end wall enters the map
-    for _ in range(1000):
-        nav.estimate(REST, None)
+    for _ in range(2):  # the end wall enters the map on its second sighting that agrees
+        nav.vision(VisionCorridor(nav.filter.t_ns, REFERENCE_CORRIDOR, (1.0, 0.0), math.nan, -1.0, end, 0.05**2))
+        nav.fuse_due_vision()
+        for _ in range(1000):
+            nav.estimate(REST, None)
     before = nav.filter.camera_centre()
     nav.vision(VisionCorridor(nav.filter.t_ns, REFERENCE_CORRIDOR, (1.0, 0.0), 0.04, 0.01**2, end - 0.1, 0.01**2))
     (lateral, _, ahead, _), height = nav.corridor_pose(REFERENCE_CORRIDOR, (1.0, 0.0), before)
@@ -215,9 +217,10 @@ def test_a_setpoint_anchored_in_the_map_keeps_its_offsets_from_the_moved_centre_
     def landmarks() -> tuple[float, float]:
         return nav.filter.landmarks()[f"centre:{second}"], nav.filter.landmarks()[f"end:{second}"]
 
-    sim.step(1000)
-    nav.vision(VisionCorridor(sim.t_ns, second, direction, 0.02, 0.01**2, 6.0, 0.05**2))
-    nav.fuse_due_vision()
+    for _ in range(2):  # the end wall enters the map on its second sighting that agrees
+        sim.step(1000)
+        nav.vision(VisionCorridor(sim.t_ns, second, direction, 0.02, 0.01**2, 6.0, 0.05**2))
+        nav.fuse_due_vision()
     for corridor, lateral, end in (((REFERENCE_CORRIDOR, (1.0, 0.0)), -0.03, 5.9), ((second, direction), 0.01, 5.8)):
         sim.set_setpoint(1.1, 0.5, 1.5, math.pi / 2, corridor)
         line, wall = landmarks()
@@ -232,3 +235,20 @@ def test_a_setpoint_anchored_in_the_map_keeps_its_offsets_from_the_moved_centre_
         else:
             assert abs((x + moved_line) - (1.1 + line)) < 1e-12  # the offset from the centre line x = -l
             assert abs((moved_wall - y) - (wall - 0.5)) < 1e-12  # the distance to the end wall y = l
+
+
+def test_a_lone_end_wall_sighting_stays_out_of_the_map_and_the_real_one_enters_it():
+    """A line across the corridor picked once 13 m ahead, then the real end wall 30 m ahead seen
+    twice: the map's end wall is the real one, and the lone sighting is counted, never fused."""
+    nav = at_rest(seed=6)
+    landmark = f"end:{REFERENCE_CORRIDOR}"
+    walls = []
+    for end in (13.0, 30.0, 30.05, 30.0):
+        for _ in range(1000):
+            nav.estimate(REST, None)
+        nav.vision(VisionCorridor(nav.filter.t_ns, REFERENCE_CORRIDOR, (1.0, 0.0), math.nan, -1.0, end, 0.3**2))
+        nav.fuse_due_vision()
+        walls.append(nav.filter.landmarks().get(landmark))
+    assert walls[:2] == [None, None]
+    assert abs(walls[2] - (REST[0] + 30.05)) < 0.05 and abs(walls[3] - (REST[0] + 30.0)) < 0.2
+    assert nav.filter.counters["end_wall_unconfirmed"] == 2 and nav.filter.counters["end_wall_accepted"] == 1
