@@ -2,7 +2,9 @@
 error's p95 (in the world; and, for the fused filter, from its own centre line at the vision
 instants: navigation_errors.py), the NEES of yaw and of the lateral position at the vision instants (mean, and the
 fraction inside the 95 % chi-square bounds), the true path's maximum lateral deviation, and the
-fused filter's rejected updates; then one line per cell (navigation setting).
+fused filter's rejected updates; then one line per cell (navigation setting). A flight is
+complete when its mission ended at the last end wall; "early" when the planner ended it before
+the vehicle ever came within the stop distance of the real one (no stop error: corridor_report.py).
 
     source scripts/env.sh
     python benchmarks/navigation_table.py /tmp/campaigns/navigation_fused [more campaign folders]
@@ -21,7 +23,7 @@ from quad_dynamics.navigation_errors import navigation_errors, relative_lateral,
 from quad_dynamics.params import load_vehicle
 from quad_dynamics.replay import flight_settings, replay
 
-COLUMNS = ("flight", "complete", "crash", "max lateral m", "odom yaw max °", "odom lateral p95 m",
+COLUMNS = ("flight", "complete", "crash", "stop error m", "max lateral m", "odom yaw max °", "odom lateral p95 m",
            "odom lateral from own centre line p95 m",
            "NEES yaw mean (inside)", "NEES lateral mean (inside)", "rejected att / lat / end / flow / range")
 
@@ -40,7 +42,8 @@ def flight_row(flight: Path) -> dict:
     e["odom_lateral_relative_p95_m"] = float(np.percentile(rel, 95)) if len(rel) else float("nan")
     sim = log.simulator
     rejected = " / ".join(sim.get(f"{k}_rejected", "–") for k in ("attitude", "lateral", "end_wall", "flow", "range"))
-    return {"flight": flight.name, "complete": s["mission_complete"], "crash": s["crashed"],
+    complete = "no" if not s["mission_complete"] else "early" if s.get("stop_error_m") is None else "yes"
+    return {"flight": flight.name, "complete": complete, "crash": s["crashed"], "stop_error_m": s.get("stop_error_m"),
             "max_lateral_m": s["max_lateral_deviation_m"], **e, "rejected": rejected}
 
 
@@ -51,7 +54,8 @@ def worst(values: np.ndarray) -> float:
 
 
 def line(r: dict) -> str:
-    return (f"| {r['flight']} | {'yes' if r['complete'] else 'no'} | {'yes' if r['crash'] else 'no'} | "
+    stop = "–" if r["stop_error_m"] is None else f"{r['stop_error_m']:.2f}"
+    return (f"| {r['flight']} | {r['complete']} | {'yes' if r['crash'] else 'no'} | {stop} | "
             f"{r['max_lateral_m']:.3f} | {r['odom_yaw_error_max_deg']:.3f} | {r['odom_lateral_error_p95_m']:.3f} | "
             f"{r['odom_lateral_relative_p95_m']:.3f} | "
             f"{r['nees_yaw_mean']:.2f} ({r['nees_yaw_inside']:.0%}) | "
@@ -71,13 +75,15 @@ def main() -> None:
             cells.setdefault(flight.name.rsplit("_seed", 1)[0], []).append(r)
             print(line(r), flush=True)
     print()
-    print("| cell | flights | complete | max lateral m (max) | odom yaw max ° (max) | odom lateral p95 m (max) | "
-          "from own centre line p95 m (max) | NEES yaw mean / inside (mean) | NEES lateral mean / inside (mean) |")
+    print("| cell | flights | complete (early) | max lateral m (max) | odom yaw max ° (max) | "
+          "odom lateral p95 m (max) | from own centre line p95 m (max) | NEES yaw mean / inside (mean) | NEES lateral mean / inside (mean) |")
     print("|" + "---|" * 9)
     for cell, rows in cells.items():
         def col(key, rows=rows):
             return np.array([r[key] for r in rows], dtype=float)
-        print(f"| {cell} | {len(rows)} | {sum(r['complete'] for r in rows)} | {col('max_lateral_m').max():.3f} | "
+        done = [r["complete"] for r in rows]
+        print(f"| {cell} | {len(rows)} | {done.count('yes')} ({done.count('early')}) | "
+              f"{col('max_lateral_m').max():.3f} | "
               f"{col('odom_yaw_error_max_deg').max():.3f} | {col('odom_lateral_error_p95_m').max():.3f} | "
               f"{worst(col('odom_lateral_relative_p95_m')):.3f} | "
               f"{np.nanmean(col('nees_yaw_mean')):.2f} / {np.nanmean(col('nees_yaw_inside')):.0%} | "
