@@ -76,7 +76,8 @@ def main() -> None:
             print(line(r), flush=True)
     print()
     print("| cell | flights | complete (early) | max lateral m (max) | odom yaw max ° (max) | "
-          "odom lateral p95 m (max) | from own centre line p95 m (max) | NEES yaw mean / inside (mean) | NEES lateral mean / inside (mean) |")
+          "odom lateral p95 m (max) | from own centre line p95 m (max) | NEES yaw mean / inside (mean) | "
+          "NEES lateral mean / inside (mean) |")
     print("|" + "---|" * 9)
     for cell, rows in cells.items():
         def col(key, rows=rows):
