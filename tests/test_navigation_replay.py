@@ -16,11 +16,11 @@ FIXTURE = FIXTURES / "test_turn_fused_320x240"
 
 def test_the_replay_reproduces_the_recorded_odom_bit_for_bit(capsys):
     log = read_navigation(FIXTURE)
-    assert len(log.samples) == 1550 and len(log.odom) == 1551  # 15.5 s at 100 Hz, and t = 0
+    assert len(log.samples) == 1700 and len(log.odom) == 1701  # 17 s at 100 Hz, and t = 0
     odom = replay(log, *flight_settings(log), load_vehicle().g).odom
     assert all(odom[t].same(log.odom[t]) for t in log.odom)
     assert main([str(FIXTURE)]) == 0
-    assert "1551 /odom messages replayed, 0 differ" in capsys.readouterr().out
+    assert "1701 /odom messages replayed, 0 differ" in capsys.readouterr().out
 
 
 def test_a_changed_setting_changes_the_odom_and_is_scored(tmp_path):
