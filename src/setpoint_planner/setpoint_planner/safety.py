@@ -16,7 +16,9 @@
   good: x, y and yaw held where the vehicle is, the setpoint's z lowered at `landing_rate_mps` to
   the floor.
 
-A hold keeps the previous setpoint; a turn or stop decision of the planner is never held.
+A hold keeps the previous setpoint along the corridor, its lateral part still on the centre line
+the vision measures (held whole, one flight on the inertial estimate drifted 0.27 m off the line
+in a 17 s hold); a turn or stop decision of the planner is never held.
 """
 from __future__ import annotations
 
@@ -139,7 +141,8 @@ class SafePlanner:
         self._track_width(corridor, phase)
         advancing = before is not None and pl.phase is phase and phase is not Phase.COMPLETE and pl.aligned
         if advancing and self._hold(position):
-            pl.setpoint = before
+            left = pl.axes()[1]
+            pl.setpoint = before + float(left @ (pl.setpoint - before)) * left
         elif not advancing:
             self.holding = None
         pl.setpoint = self._clamp(pl.setpoint)

@@ -66,6 +66,18 @@ def test_an_end_wall_seen_once_holds_the_advance_within_the_turn_distance():
     assert sp.planner.phase is Phase.FIRST_CORRIDOR and sp.holding == "end wall"
 
 
+def test_a_hold_keeps_the_setpoint_on_the_centre_line_the_vision_measures():
+    """In the end-wall hold the advance is undone but not the centring: the odometry drifts, the
+    corridor pose puts the centre line 0.1 m to the left, and the held setpoint moves onto it."""
+    sp = safe()
+    step(sp, 0.0, [5.0, 0.0, 1.5], corridor=fix(end=3.0))
+    held = step(sp, 1.0, [5.8, 0.0, 1.5], corridor=fix())
+    assert sp.holding == "end wall"
+    moved = step(sp, 2.0, [5.8, 0.0, 1.5], corridor=fix(lateral=-0.1))
+    assert sp.holding == "end wall" and moved.position[0] == pytest.approx(held.position[0], abs=1e-12)
+    assert moved.position[1] == pytest.approx(0.1, abs=1e-12)
+
+
 def test_the_second_sighting_takes_the_turn_through_the_hold():
     sp = safe()
     step(sp, 0.0, [1.0, 0.0, 1.5], corridor=fix(end=7.0))
