@@ -23,10 +23,10 @@ Measurement models (state and Jacobians: eskf.py):
   ``world``); every other centre line, and every end wall, is a landmark of the map, added
   when first seen; an end wall only once two sightings in a row agree on it (within the 1-dof
   gate): the vision picks an end wall from one frame, and a lone line across the corridor far
-  ahead, taken into the map, gated out the real end wall after it and stopped three of ten
-  flights 11-16 m early. (A centre line is settled over frames by the vision itself.)
-  Corridors are told apart by the direction they run in. The corridor's
-  height is not fused: it is /odom's own height (the vision's metric cue), not a measurement.
+  ahead, taken into the map, gated out the real end wall after it and stopped 3-4 of 10
+  flights 11-16 m early (a centre line is settled over frames by the vision itself). Corridors
+  are told apart by the direction they run in. The corridor's height is not fused: it is
+  /odom's own height (the vision's metric cue), not a measurement.
 """
 from __future__ import annotations
 
