@@ -97,28 +97,26 @@ def outage(log: NavigationLog, odom: dict[int, OdomRecord], nav: NavigationFilte
     after_t = e.t[v & (e.t >= end_s + 5.0)]
     after = (e.t == after_t[0]) if len(after_t) else np.zeros_like(v)
     first = min((t for t, _, _ in nav.vision_log if t >= end_s * 1e9), default=None)
+    flown = navigation_errors(log)
+    flown_later = flown.at_vision & (flown.t >= end_s + 5.0) & (flown.t < end_s + 10.0)
     return {"sigma_yaw_deg_start_end": [float(np.degrees(sigma(start_s)[0])), float(np.degrees(sigma(end_s)[0]))],
             "sigma_y_m_start_end": [sigma(start_s)[1], sigma(end_s)[1]],
             "first_after_s": None if first is None else first * 1e-9,
             "first_after_accepted": [k for t, k, ok in nav.vision_log if t == first and ok],
-            "yaw_rms_before_deg": float(np.sqrt(np.mean(e.yaw_deg[before] ** 2))),
+            "yaw_rms_before_deg": rms(e.yaw_deg, before),
             "yaw_5s_after_deg": float(np.abs(e.yaw_deg[after]).max()) if after.any() else None,
-            "lateral_rms_before_m": float(np.sqrt(np.mean(e.lateral_m[before] ** 2))),
+            "lateral_rms_before_m": rms(e.lateral_m, before),
             "lateral_5s_after_m": float(np.abs(e.lateral_m[after]).max()) if after.any() else None,
-            "yaw_rms_5_10s_after_deg": float(np.sqrt(np.mean(e.yaw_deg[later] ** 2))) if later.any() else None,
-            "lateral_rms_5_10s_after_m": float(np.sqrt(np.mean(e.lateral_m[later] ** 2))) if later.any() else None,
-            **without_outage(log, end_s + 5.0, end_s + 10.0)}
+            "yaw_rms_5_10s_after_deg": rms(e.yaw_deg, later),
+            "lateral_rms_5_10s_after_m": rms(e.lateral_m, later),
+            # the same 5 s in the flight itself (its /odom, no outage): what the filter holds there anyway
+            "yaw_rms_5_10s_without_deg": rms(flown.yaw_deg, flown_later),
+            "lateral_rms_5_10s_without_m": rms(flown.lateral_m, flown_later)}
 
 
-def without_outage(log: NavigationLog, start_s: float, end_s: float) -> dict:
-    """The RMS errors at the vision instants of [start_s, end_s) in the flight itself (its /odom,
-    no outage): what the filter holds there anyway, like for like with the outage's recovery."""
-    e = navigation_errors(log)
-    window = e.at_vision & (e.t >= start_s) & (e.t < end_s)
-    if not window.any():
-        return {"yaw_rms_5_10s_without_deg": None, "lateral_rms_5_10s_without_m": None}
-    return {"yaw_rms_5_10s_without_deg": float(np.sqrt(np.mean(e.yaw_deg[window] ** 2))),
-            "lateral_rms_5_10s_without_m": float(np.sqrt(np.mean(e.lateral_m[window] ** 2)))}
+def rms(values: np.ndarray, mask: np.ndarray) -> float | None:
+    """The RMS of the masked values; None if the mask is empty."""
+    return float(np.sqrt(np.mean(values[mask] ** 2))) if mask.any() else None
 
 
 def flight_settings(log: NavigationLog) -> tuple[FusionSettings, InertialSensors, int]:
