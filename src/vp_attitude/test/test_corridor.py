@@ -19,7 +19,7 @@ from vp_attitude.corridor import (
     corridor_pose,
 )
 from vp_attitude.corridor_track import END_SWITCH_FRAMES, MARKING_LLR, UNMARKED_LLR, LineTrack, MarkingEvidence
-from vp_attitude.junctions import Verdict
+from vp_attitude.junctions import EDGE_PUSH_PX, Candidate, Verdict, end_wall
 
 W, END, OPEN = 2.4, 40.0, 37.6      # corridor width, end wall, near edge of the left opening (world x)
 SKIRT_IN, SKIRT_UP = 0.015, 0.10    # a skirting board's top edge: 1.5 cm out of the wall, 10 cm up
@@ -130,6 +130,18 @@ def test_an_unresolved_end_junction_is_taken_at_the_corner_not_at_the_skirting()
     h / (h - 0.1) beyond the wall; the side junction's end (the corner) gives the distance."""
     for pose, cam in fly([34.0, 34.8, 35.6], end_junction=False)[1:]:
         assert pose.end_m == pytest.approx(END - cam[0], rel=0.02)
+
+
+@pytest.mark.parametrize("distance", [8.0, 12.0, 15.0])
+def test_a_far_end_wall_seen_as_its_blurred_skirting_top_is_placed_at_its_foot(distance: float) -> None:
+    """Beyond ~6 m the end wall's skirting spans under RESOLVED_PX: its top edge is seen alone,
+    pushed EDGE_PUSH_PX above the skirting by the blur. Taken for the top edge itself, it put the
+    wall 2-4 % too far at 8-15 m."""
+    h, s, pixel = 1.5, SKIRT_UP, math.radians(0.385)
+    seen = math.atan2(h - s, distance) - EDGE_PUSH_PX * pixel
+    line = Candidate(h / math.tan(seen), 0.01, -1.5, 1.5, 100)
+    end = end_wall([line], W / 2, -W / 2, None, 0.04, (s, h, pixel))
+    assert end.position == pytest.approx(distance, rel=0.005)
 
 
 def test_furniture_lines_are_not_taken_for_junctions() -> None:

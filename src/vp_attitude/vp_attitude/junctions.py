@@ -285,7 +285,8 @@ def end_wall(cands: list[Candidate], left: float, right: float, side_end: float 
         middle = 0.5 * (math.atan2(h, near) + math.atan2(h, far))
         return Candidate((h - 0.5 * s) / math.tan(middle), best.variance, best.lo, best.hi, best.support)
     if _skirting_px(s, h, best.position, pixel) < RESOLVED_PX:
-        return Candidate(best.position * (h - s) / h, best.variance, best.lo, best.hi, best.support)
+        top = math.atan2(h, best.position) + EDGE_PUSH_PX * pixel
+        return Candidate((h - s) / math.tan(top), best.variance, best.lo, best.hi, best.support)
     if side_end is not None and is_skirting_of(best.position, side_end):
         return Candidate(side_end, best.variance, best.lo, best.hi, best.support)
     return best
@@ -297,3 +298,9 @@ with its edges pushed apart by the blur)."""
 
 RESOLVED_PX = 3.0
 """A skirting seen this many pixels high or more shows its foot and its top as two lines."""
+
+EDGE_PUSH_PX = 0.5
+"""The blur pushes each edge of a band thinner than RESOLVED_PX this many pixels outside it: a far
+skirting's top edge, seen alone, lies this much above the skirting (two_corridors' lone top edges
+0.45-0.6 px from 8 to 18 m; stress_atrium's foot and top both about 0.5 px outside at 15 m)."""
+
