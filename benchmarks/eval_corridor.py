@@ -161,6 +161,18 @@ def summarise(name: str, rows: list[dict], width: float) -> dict:
     )
 
 
+def print_end_pooled(records: dict[str, list[dict]]) -> None:
+    """The end wall's |error| % over every scene's frames, per range bin: median and 90th percentile."""
+    rows = [r for rs in records.values() for r in rs if np.isfinite(r["end"])]
+    out = []
+    for lo, hi in zip(END_BINS_M[:-1], END_BINS_M[1:]):
+        v = [100.0 * abs(r["end"] - r["end_true"]) / r["end_true"] for r in rows if lo <= r["end_true"] < hi]
+        if v:
+            out.append(f"{lo:.0f}-{hi:.0f}: {np.median(v):.1f}/{np.percentile(v, 90):.1f} ({len(v)})")
+    if out:
+        print("all: end-wall |err| % median/p90 (frames) per range m  " + "  ".join(out))
+
+
 def corridor_defaults() -> dict:
     """The corridor pose's parameters in config/corridor.yaml."""
     data = yaml.safe_load((share_dir("vp_attitude") / "config" / "corridor.yaml").read_text())
@@ -231,6 +243,7 @@ def main() -> None:
         a = np.abs(all_lat)
         print(f"all: lateral |err| median {np.median(a):.3f} m, p95 {np.percentile(a, 95):.3f} m, "
               f"max {np.max(a):.3f} m over {len(a)} frames")
+    print_end_pooled(records)
     if args.json:
         args.json.write_text(json.dumps(records, indent=0, default=float))
 
