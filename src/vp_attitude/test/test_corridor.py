@@ -19,7 +19,8 @@ from vp_attitude.corridor import (
     corridor_pose,
 )
 from vp_attitude.corridor_track import END_SWITCH_FRAMES, MARKING_LLR, UNMARKED_LLR, LineTrack, MarkingEvidence
-from vp_attitude.junctions import EDGE_PUSH_PX, Candidate, Verdict, end_wall
+from vp_attitude.junctions import Candidate, Verdict
+from vp_attitude.walls_across import EDGE_PUSH_PX, end_wall
 
 W, END, OPEN = 2.4, 40.0, 37.6      # corridor width, end wall, near edge of the left opening (world x)
 SKIRT_IN, SKIRT_UP = 0.015, 0.10    # a skirting board's top edge: 1.5 cm out of the wall, 10 cm up

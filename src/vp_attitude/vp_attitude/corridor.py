@@ -28,7 +28,7 @@ import numpy as np
 
 from fisheye_camera.mount import R_BASE_CAM
 
-from . import junctions, pieces
+from . import junctions, pieces, walls_across
 from .corridor_track import END_SWITCH_FRAMES, UNMARKED_LLR, UNSEEN, CorridorParams, CorridorTracker
 from .junctions import Candidate
 from .params import REFERENCE_F
@@ -130,7 +130,7 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     side_end = max((c.hi for c in sides.values() if c is not None), default=None)
     tracker.note_skirting([pick.skirting_m for pick in picks.values()])
     across = junctions.candidates(*args, across_planes, 1, True, h, p)
-    end = junctions.end_wall(across, left, right, side_end, 0.5 * p.side_gate_m, skirting[:3])
+    end = walls_across.end_wall(across, left, right, side_end, 0.5 * p.side_gate_m, skirting[:3])
     if end is not None and not tracker.track("end", 0, end.position, p.end_gate_ratio * end.position,
                                              END_SWITCH_FRAMES):
         end = None

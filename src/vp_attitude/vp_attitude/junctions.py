@@ -247,60 +247,16 @@ def side_junction(own: list[Candidate], kinds: list[str], marked: list[bool], un
     if top is not None:
         return SidePick(line, True, clear, h * (1.0 - line.position / top.position))
     foot = line.position * (h - s) / h
-    if _skirting_px(s, h, line.position, pixel) < RESOLVED_PX or (
+    if skirting_px(s, h, line.position, pixel) < RESOLVED_PX or (
             measured and is_top_edge(line.position, foot, texture, min_texture)):
         line = Candidate(foot, line.variance, line.lo, line.hi, line.support)
     return SidePick(line, solid, clear, None)
 
 
-def _skirting_px(s: float, h: float, distance: float, pixel: float) -> float:
+def skirting_px(s: float, h: float, distance: float, pixel: float) -> float:
     """Pixels the skirting (height s) spans on a wall `distance` away (camera height h)."""
     return s * abs(distance) / (distance * distance + h * h) / pixel
 
 
-def end_wall(cands: list[Candidate], left: float, right: float, side_end: float | None, tol: float,
-              skirting: tuple[float, float, float]) -> Candidate | None:
-    """The end wall's floor junction: of the across lines ahead spanning half the corridor, the
-    one nearest where the side junctions end (the corner; the nearest, if none was seen).
-
-    The skirting (`skirting`: its height s, the camera's height h, the pixel's angle) shows as a
-    second line h / (h - s) farther once assumed on the floor; the blur pushes both edges of its
-    thin band apart by a fraction of a pixel, so a pair is placed by its mean depression, which is
-    the skirting's middle, s / 2 up. Of several partners, the one nearest h / (h - s): a lane line
-    round the turn 0.25 m inside the wall is another (furnished_narrow_service). Where the skirting
-    spans fewer than RESOLVED_PX pixels the two merge into its top edge, placed back at its foot. A
-    line alone that far beyond the side junctions' end is a top edge whose foot was not resolved:
-    the corner is the end wall."""
-    half = 0.5 * (left - right)
-    wide = physical_lines([c for c in cands if c.position > 0.0 and min(c.hi, left) - max(c.lo, right) >= half], tol)
-    if not wide:
-        return None
-    ref = side_end if side_end is not None else 0.0
-    best = min(wide, key=lambda c: abs(c.position - ref))
-    s, h, pixel = skirting
-    ratios = [(max(c.position, best.position) / min(c.position, best.position), c) for c in wide if c is not best]
-    pair = [(abs(r - h / (h - s)), c) for r, c in ratios if PAIR_RATIO[0] < r < PAIR_RATIO[1]]
-    if pair:
-        near, far = sorted((best.position, min(pair, key=lambda e: e[0])[1].position))
-        middle = 0.5 * (math.atan2(h, near) + math.atan2(h, far))
-        return Candidate((h - 0.5 * s) / math.tan(middle), best.variance, best.lo, best.hi, best.support)
-    if _skirting_px(s, h, best.position, pixel) < RESOLVED_PX:
-        top = math.atan2(h, best.position) + EDGE_PUSH_PX * pixel
-        return Candidate((h - s) / math.tan(top), best.variance, best.lo, best.hi, best.support)
-    if side_end is not None and is_skirting_of(best.position, side_end):
-        return Candidate(side_end, best.variance, best.lo, best.hi, best.support)
-    return best
-
-
-PAIR_RATIO = (1.03, 1.25)
-"""Two across lines this many times apart are the skirting's foot and top (the skirting's h / (h - s)
-with its edges pushed apart by the blur)."""
-
 RESOLVED_PX = 3.0
 """A skirting seen this many pixels high or more shows its foot and its top as two lines."""
-
-EDGE_PUSH_PX = 0.5
-"""The blur pushes each edge of a band thinner than RESOLVED_PX this many pixels outside it: a far
-skirting's top edge, seen alone, lies this much above the skirting (two_corridors' lone top edges
-0.45-0.6 px from 8 to 18 m; stress_atrium's foot and top both about 0.5 px outside at 15 m)."""
-
