@@ -32,21 +32,27 @@ PARAMS = CorridorParams(**yaml.safe_load(CONFIG.read_text())
 
 def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: bool = True,
                    end_wall: bool = True, end_junction: bool = True, marking: bool = False,
-                   cabinet: tuple[float, float] | None = None, pale_left: bool = False) -> list:
+                   cabinet: tuple[float, float] | None = None, pale_left: bool = False,
+                   start_wall: float | None = None) -> list:
     """(start, end, label) world segments of a corridor along x that turns left at its end.
     `marking`: a painted stripe 6 cm wide, 0.3 m inside the left wall; `cabinet`: (x0, x1) of a
     cabinet 0.45 m deep along the left wall, hiding its junction, skirting and the floor there;
     `pale_left`: the left junction seen only in 0.45 m pieces, one per floor tile (a pale skirting's
-    foot between the tile shades)."""
+    foot between the tile shades); `start_wall`: x of the wall the corridor starts at (its foot and
+    its skirting's top edge across the corridor), else the side walls run on behind the camera."""
     half = W / 2
+    start = -5.0 if start_wall is None else start_wall
     segs = []
+    if start_wall is not None:
+        segs.append(([start, -half, 0.0], [start, half, 0.0], 1))
+        segs.append(([start + SKIRT_IN, -half, SKIRT_UP], [start + SKIRT_IN, half, SKIRT_UP], 1))
     for side, on in ((1.0, left_wall), (-1.0, right_wall)):
         stop = OPEN if side > 0 else END
-        spans = [(-5.0, stop)]
+        spans = [(start, stop)]
         if cabinet is not None and side > 0:
-            spans = [(-5.0, cabinet[0]), (cabinet[1], stop)]
+            spans = [(start, cabinet[0]), (cabinet[1], stop)]
             segs.append(([cabinet[0], half - CABINET, 0.0], [cabinet[1], half - CABINET, 0.0], 0))
-        for a, b in spans if on else ():
+        for a, b in [(a, b) for a, b in spans if b > a] if on else ():
             pieces = [(x, x + 0.45) for x in np.arange(a, b, 0.5)] if pale_left and side > 0 else [(a, b)]
             segs += [([x0, side * half, 0.0], [x1, side * half, 0.0], 0) for x0, x1 in pieces]
             segs.append(([a, side * (half - SKIRT_IN), SKIRT_UP], [b, side * (half - SKIRT_IN), SKIRT_UP], 0))
@@ -219,6 +225,19 @@ def test_a_cabinet_hiding_the_junction_for_10_m_leaves_the_offset_right() -> Non
         assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
     assert {pose.lateral_source for pose, _ in hidden} == {"floor_right"}
     assert poses[-1][0].width_m == pytest.approx(W, abs=0.05)
+
+
+def test_a_cabinet_from_the_start_wall_on_leaves_the_offset_right() -> None:
+    """A cabinet along the left wall from the start wall on (a warehouse's racking): the left
+    junction is never seen, and the pair of its foot and the right wall is 0.45 m too narrow. The
+    start wall's skirting, seen behind at the first frame, gives the width; the right wall, a wall
+    by itself (its skirting beside it, no marking), and the width place the centre line."""
+    poses = fly(np.arange(20.0, 30.0, 0.8), y=0.1, cabinet=(19.0, 36.0), start_wall=19.0)
+    assert poses[0][0].width_m == pytest.approx(W, abs=0.05)
+    for pose, cam in poses[4:]:
+        assert pose.lateral_source == "floor_right"
+        assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
+    assert all(pose.lateral_source != "floor_pair" for pose, _ in poses)
 
 
 def test_a_marking_is_told_over_frames_and_a_wall_outweighs_a_stray_cue() -> None:

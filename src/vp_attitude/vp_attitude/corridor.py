@@ -107,6 +107,11 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     joined = pieces.joined_pieces([c for c in floor_lines if c.hi - c.lo < p.min_length_m], floor_sides, h,
                                  lines.pixel_rad, p.min_length_m)
     floor_sides += [c for c in joined if tracker.at_wall(math.copysign(1.0, c.position), c.position)]
+    across = junctions.candidates(*args, across_planes, 1, True, h, p)
+    if tracker.first_frame and tracker.width is None:
+        start_width = walls_across.start_wall_width(across, h, tracker.skirting_m, 0.5 * p.side_gate_m)
+        if start_width is not None:
+            tracker.update_width(start_width, walls_across.START_WIDTH_SIGMA_M ** 2)
     texture = junctions.floor_texture(rays_C, lines.point_plane, lines.labels, axis, h,
                                       math.sin(math.radians(p.min_depression_deg)))
     skirting = (tracker.skirting_m, h, lines.pixel_rad, tracker.skirting_measured)
@@ -129,7 +134,6 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     left, right = _span(seen, tracker, lateral[0])
     side_end = max((c.hi for c in sides.values() if c is not None), default=None)
     tracker.note_skirting([pick.skirting_m for pick in picks.values()])
-    across = junctions.candidates(*args, across_planes, 1, True, h, p)
     end = walls_across.end_wall(across, left, right, side_end, 0.5 * p.side_gate_m, skirting[:3])
     if end is not None and not tracker.track("end", 0, end.position, p.end_gate_ratio * end.position,
                                              END_SWITCH_FRAMES):
@@ -200,13 +204,13 @@ def _offset(seen: dict, picks: dict, h: float, h_var: float, tracker: CorridorTr
             tracker.update_width(width, yl.variance + yr.variance + (width / h) ** 2 * h_var)
             mid = 0.5 * (yl.position + yr.position)
             return -mid, 0.25 * (yl.variance + yr.variance) + (mid / h) ** 2 * h_var, "floor_pair"
-        seen = {s: c for s, c in seen.items() if tracker.at_wall(s, c.position)}
+        seen = {s: c for s, c in seen.items() if tracker.at_wall(s, c.position)
+                and (tracker.walls_placed() or _walled(picks[s]))}
         if len(seen) != 1:
             return math.nan, UNSEEN, "none"
     W, W_var = tracker.width, tracker.width_var
     for s, name in ((1.0, "floor_left"), (-1.0, "floor_right")):
-        walled = picks[s].unmarked and picks[s].skirting_m is not None
-        placed = tracker.walls_placed() or walled
+        placed = tracker.walls_placed() or _walled(picks[s])
         if s in seen and W is not None and placed and tracker.at_wall(s, seen[s].position):
             c = seen[s]
             return s * 0.5 * W - c.position, c.variance + 0.25 * W_var + (c.position / h) ** 2 * h_var, name
@@ -216,6 +220,12 @@ def _offset(seen: dict, picks: dict, h: float, h_var: float, tracker: CorridorTr
         var = W * W * (cl.variance + cr.variance) / (cl.position - cr.position) ** 2 + ratio * ratio * W_var
         return -W * ratio, var, "ceiling_pair"
     return math.nan, UNSEEN, "none"
+
+
+def _walled(pick: junctions.SidePick) -> bool:
+    """Whether a side's pick is a wall by itself: no marking over its frames, and its skirting's top
+    edge beside it (furniture has none)."""
+    return pick.unmarked and pick.skirting_m is not None
 
 
 def _span(seen: dict, tracker: CorridorTracker, lateral: float) -> tuple[float, float]:

@@ -122,6 +122,7 @@ class CorridorTracker:
     settle_count: int = 0
     markings: MarkingEvidence = field(default_factory=MarkingEvidence)
     travelled: float = math.inf
+    first_frame: bool = False
 
     @property
     def skirting_m(self) -> float:
@@ -142,6 +143,7 @@ class CorridorTracker:
         """Carry the tracks by the odometry displacement since the last frame; a new corridor
         axis (the turn) starts new tracks: the end wall and the side lines are new lines."""
         p = np.asarray(p_odom_cam, float)
+        self.first_frame = self.key is None
         if key != self.key:
             self.travelled = 0.0 if self.key is not None else math.inf
             self.tracks, self.key, self.settle_count, self.markings = {}, key, 0, MarkingEvidence()

@@ -50,3 +50,25 @@ def end_wall(cands: list[Candidate], left: float, right: float, side_end: float 
     if side_end is not None and is_skirting_of(best.position, side_end):
         return Candidate(side_end, best.variance, best.lo, best.hi, best.support)
     return best
+
+
+START_WALL_M = 2.0
+"""The start wall is looked for up to this far behind the camera (its skirting's top edge up to
+h / (h - s) farther), metres: the vehicle starts in front of it."""
+
+START_WIDTH_SIGMA_M = 0.05
+"""Sigma of the width from the start wall (its ends at the corners; 15 scenes' first frames: 1.6-10 cm
+under the skirting faces' distance, furniture near a corner)."""
+
+
+def start_wall_width(cands: list[Candidate], h: float, s: float, tol: float) -> float | None:
+    """The corridor's width from the start wall at the vehicle's first frame: the farthest across
+    line behind the camera, within START_WALL_M, running past it on both sides, is the wall's skirting
+    top edge (the foot, on a floor of its shade, is often not seen); it runs from one side wall's
+    skirting to the other's, h / (h - s) too long once assumed on the floor. None if none is seen."""
+    reach = -START_WALL_M * h / (h - s)
+    behind = [c for c in physical_lines([c for c in cands if reach <= c.position < 0.0], tol) if c.lo < 0.0 < c.hi]
+    if not behind:
+        return None
+    top = min(behind, key=lambda c: c.position)
+    return (top.hi - top.lo) * (h - s) / h
