@@ -33,13 +33,15 @@ PARAMS = CorridorParams(**yaml.safe_load(CONFIG.read_text())
 def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: bool = True,
                    end_wall: bool = True, end_junction: bool = True, marking: bool = False,
                    cabinet: tuple[float, float] | None = None, pale_left: bool = False,
-                   start_wall: float | None = None) -> list:
+                   start_wall: float | None = None, band: bool = False) -> list:
     """(start, end, label) world segments of a corridor along x that turns left at its end.
     `marking`: a painted stripe 6 cm wide, 0.3 m inside the left wall; `cabinet`: (x0, x1) of a
     cabinet 0.45 m deep along the left wall, hiding its junction, skirting and the floor there;
     `pale_left`: the left junction seen only in 0.45 m pieces, one per floor tile (a pale skirting's
     foot between the tile shades); `start_wall`: x of the wall the corridor starts at (its foot and
-    its skirting's top edge across the corridor), else the side walls run on behind the camera."""
+    its skirting's top edge across the corridor), else the side walls run on behind the camera;
+    `band`: a dark border band 0.387-0.45 m inside the right wall, the floor joints unseen on it and
+    beyond it (a lobby's stone border)."""
     half = W / 2
     start = -5.0 if start_wall is None else start_wall
     segs = []
@@ -64,11 +66,14 @@ def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: 
         segs.append(([OPEN, half, 0.0], [OPEN, half + W, 0.0], 1))                         # side corridor's wall
     if marking:
         segs += [([-5.0, y, 0.0], [END, y, 0.0], 0) for y in (half - 0.36, half - 0.3)]
+    if band:
+        segs += [([start, -(half - d), 0.0], [END, -(half - d), 0.0], 0) for d in (0.45, 0.387)]
+    floor_from = -(half - 0.45) if band else -half
     for y in (-0.6, 0.0, 0.6):                                                             # floor tiles: 0.5 m pieces
         segs += [([x, y, 0.0], [x + 0.45, y, 0.0], 0) for x in np.arange(20.0, END, 0.5)]
     for x in np.arange(20.0, END, 0.5):
         inside = half - (CABINET if cabinet is not None and cabinet[0] <= x <= cabinet[1] else 0.0)
-        segs += [([x, y, 0.0], [x, min(y + 0.45, inside - 0.02), 0.0], 1) for y in np.arange(-half + 0.02, inside, 0.5)]
+        segs += [([x, y, 0.0], [x, min(y + 0.45, inside - 0.02), 0.0], 1) for y in np.arange(floor_from + 0.02, inside, 0.5)]
     if furniture:                                                                          # a bench's long floor edge
         segs.append(([30.0, half - 0.35, 0.0], [36.0, half - 0.35, 0.0], 0))
     return segs
@@ -238,6 +243,18 @@ def test_a_cabinet_from_the_start_wall_on_leaves_the_offset_right() -> None:
         assert pose.lateral_source == "floor_right"
         assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
     assert all(pose.lateral_source != "floor_pair" for pose, _ in poses)
+
+
+def test_a_border_band_inside_a_wall_gives_way_to_the_pair_of_the_tracked_width() -> None:
+    """A dark border band inside the right wall: floor inside it and none seen beyond, its outer
+    edge where a skirting's top edge would be, so it is picked for the right wall. With the width
+    from the start wall, the pair of lines with their skirting beside them of that width, the two
+    walls, places the centre line."""
+    poses = fly(np.arange(20.0, 30.0, 0.8), y=0.1, start_wall=19.0, band=True)
+    for pose, cam in poses[2:]:
+        assert pose.lateral_source == "floor_pair"
+        assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
+        assert pose.width_m == pytest.approx(W, abs=0.05)
 
 
 def test_a_marking_is_told_over_frames_and_a_wall_outweighs_a_stray_cue() -> None:

@@ -117,7 +117,7 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     skirting = (tracker.skirting_m, h, lines.pixel_rad, tracker.skirting_measured)
     min_texture = max(1, round(junctions.MIN_TEXTURE * min(1.0, 1.0 / (lines.pixel_rad * REFERENCE_F))))
     x_corner = tracker.turned_at() + 0.5 * (tracker.width or DEFAULT_SPAN_M)
-    picks = {}
+    picks, options = {}, {}
     for s in (1.0, -1.0):
         own = junctions.side_lines(floor_sides, s, p)
         verdicts = [junctions.verdict(c, texture, n_C, min_texture, lines.pixel_rad, x_corner) for c in own]
@@ -126,6 +126,9 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
         unmarked = [e < UNMARKED_LLR for e in evidence]
         picks[s] = junctions.side_junction(own, [v.kind for v in verdicts], marked, unmarked, texture, min_texture,
                                            skirting)
+        options[s] = [(c, v.kind == "junction", u) for c, v, m, u in zip(own, verdicts, marked, unmarked)
+                      if not m and any(junctions.is_skirting_of(t.position, c.position) for t in own)]
+    picks = _paired_to_width(picks, options, tracker.width)
     sides = {s: pick.line for s, pick in picks.items()}
     seen = {s: c for s, c in sides.items()
             if c is not None and tracker.track(f"floor{s:+.0f}", 1, c.position, p.side_gate_m)}
@@ -220,6 +223,28 @@ def _offset(seen: dict, picks: dict, h: float, h_var: float, tracker: CorridorTr
         var = W * W * (cl.variance + cr.variance) / (cl.position - cr.position) ** 2 + ratio * ratio * W_var
         return -W * ratio, var, "ceiling_pair"
     return math.nan, UNSEEN, "none"
+
+
+REPAIR_TOLERANCE = 0.03
+"""A pair of lines whose width is within this share of the tracked width replaces picks of another
+width (a border band or a lane line inside one wall, with the carried width, passes for its wall)."""
+
+
+def _paired_to_width(picks: dict, options: dict, width: float | None) -> dict:
+    """The sides' picks, or where the two picks' width differs from the tracked `width` by over
+    WIDTH_TOLERANCE, the pair of lines with a skirting's top edge beside them and not called
+    markings (`options`: per side, (line, solid, unmarked)) whose width is nearest it, within
+    REPAIR_TOLERANCE: the width is one number per corridor, and of the competing pairs of walls'
+    lines the one of that width is the walls."""
+    left, right = picks[1.0].line, picks[-1.0].line
+    if width is None or left is None or right is None or abs(left.position - right.position - width) <= (
+            WIDTH_TOLERANCE * width):
+        return picks
+    pairs = [(abs(a[0].position - b[0].position - width), a, b) for a in options[1.0] for b in options[-1.0]]
+    best = min(pairs, key=lambda e: e[0], default=None)
+    if best is None or best[0] > REPAIR_TOLERANCE * width:
+        return picks
+    return {s: junctions.SidePick(line, solid, clear, None) for s, (line, solid, clear) in zip((1.0, -1.0), best[1:])}
 
 
 def _walled(pick: junctions.SidePick) -> bool:
