@@ -73,7 +73,8 @@ def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: 
         segs += [([x, y, 0.0], [x + 0.45, y, 0.0], 0) for x in np.arange(20.0, END, 0.5)]
     for x in np.arange(20.0, END, 0.5):
         inside = half - (CABINET if cabinet is not None and cabinet[0] <= x <= cabinet[1] else 0.0)
-        segs += [([x, y, 0.0], [x, min(y + 0.45, inside - 0.02), 0.0], 1) for y in np.arange(floor_from + 0.02, inside, 0.5)]
+        segs += [([x, y, 0.0], [x, min(y + 0.45, inside - 0.02), 0.0], 1)
+                 for y in np.arange(floor_from + 0.02, inside, 0.5)]
     if furniture:                                                                          # a bench's long floor edge
         segs.append(([30.0, half - 0.35, 0.0], [36.0, half - 0.35, 0.0], 0))
     return segs
