@@ -108,7 +108,7 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
                                  lines.pixel_rad, p.min_length_m)
     floor_sides += [c for c in joined if tracker.at_wall(math.copysign(1.0, c.position), c.position)]
     across = junctions.candidates(*args, across_planes, 1, True, h, p)
-    if tracker.first_frame and tracker.width is None:
+    if tracker.first_frame:
         start_width = walls_across.start_wall_width(across, h, tracker.skirting_m, 0.5 * p.side_gate_m)
         if start_width is not None:
             tracker.update_width(start_width, walls_across.START_WIDTH_SIGMA_M ** 2)

@@ -28,7 +28,8 @@ def end_wall(cands: list[Candidate], left: float, right: float, side_end: float 
     thin band apart by a fraction of a pixel, so a pair is placed by its mean depression, which is
     the skirting's middle, s / 2 up. Of several partners, the one nearest h / (h - s): a lane line
     round the turn 0.25 m inside the wall is another (furnished_narrow_service). Where the skirting
-    spans fewer than RESOLVED_PX pixels the two merge into its top edge, placed back at its foot. A
+    spans fewer than RESOLVED_PX pixels the two merge into its top edge, seen EDGE_PUSH_PX above
+    the skirting, placed back at its foot. A
     line alone that far beyond the side junctions' end is a top edge whose foot was not resolved:
     the corner is the end wall."""
     half = 0.5 * (left - right)
@@ -58,7 +59,7 @@ h / (h - s) farther), metres: the vehicle starts in front of it."""
 
 START_WIDTH_SIGMA_M = 0.05
 """Sigma of the width from the start wall (its ends at the corners; 15 scenes' first frames: 1.6-10 cm
-under the skirting faces' distance, furniture near a corner)."""
+under the width, the skirtings' faces 1.5 cm out of the walls and furniture near a corner)."""
 
 
 def start_wall_width(cands: list[Candidate], h: float, s: float, tol: float) -> float | None:
