@@ -135,18 +135,24 @@ def run_scene(scene: Scene, poses: list, images: list, model, vp: VpParams, cp: 
     return rows
 
 
+def end_errors(rows: list[dict]) -> dict[str, tuple[np.ndarray, int]]:
+    """Per END_BINS_M range bin of the true distance: the end wall's |error| % of the frames that saw
+    it, and the bin's frame count."""
+    seen = np.array([r["end"] for r in rows], float)
+    end_t = np.array([r["end_true"] for r in rows], float)
+    pct = np.abs(100.0 * (seen - end_t) / end_t)
+    out = {}
+    for lo, hi in zip(END_BINS_M[:-1], END_BINS_M[1:]):
+        m = (end_t >= lo) & (end_t < hi)
+        out[f"{lo:.0f}-{hi:.0f}"] = (pct[m & np.isfinite(pct)], int(m.sum()))
+    return out
+
+
 def summarise(name: str, rows: list[dict], width: float) -> dict:
     """Lateral error median/p95/max, share seen, end-wall error per distance bin."""
     lat = np.array([r["lateral"] - r["lateral_true"] for r in rows if np.isfinite(r["lateral"])])
-    seen = np.array([r["end"] for r in rows])
-    end_t = np.array([r["end_true"] for r in rows])
-    pct = 100.0 * (seen - end_t) / end_t
-    bins = {}
-    for lo, hi in zip(END_BINS_M[:-1], END_BINS_M[1:]):
-        m = (end_t >= lo) & (end_t < hi)
-        v = np.abs(pct[m & np.isfinite(pct)])
-        bins[f"{lo:.0f}-{hi:.0f}"] = (f"{np.median(v):.1f}/{v.max():.1f} ({len(v)}/{int(m.sum())})"
-                                      if len(v) else f"- (0/{int(m.sum())})")
+    bins = {k: f"{np.median(v):.1f}/{v.max():.1f} ({len(v)}/{n})" if len(v) else f"- (0/{n})"
+            for k, (v, n) in end_errors(rows).items()}
     widths = np.array([r["width"] for r in rows if np.isfinite(r["width"])])
     return dict(
         scene=name, frames=len(rows), accepted=sum(r["accepted"] for r in rows),
@@ -163,12 +169,8 @@ def summarise(name: str, rows: list[dict], width: float) -> dict:
 
 def print_end_pooled(records: dict[str, list[dict]]) -> None:
     """The end wall's |error| % over every scene's frames, per range bin: median and 90th percentile."""
-    rows = [r for rs in records.values() for r in rs if np.isfinite(r["end"])]
-    out = []
-    for lo, hi in zip(END_BINS_M[:-1], END_BINS_M[1:]):
-        v = [100.0 * abs(r["end"] - r["end_true"]) / r["end_true"] for r in rows if lo <= r["end_true"] < hi]
-        if v:
-            out.append(f"{lo:.0f}-{hi:.0f}: {np.median(v):.1f}/{np.percentile(v, 90):.1f} ({len(v)})")
+    out = [f"{k}: {np.median(v):.1f}/{np.percentile(v, 90):.1f} ({len(v)})"
+           for k, (v, _) in end_errors([r for rs in records.values() for r in rs]).items() if len(v)]
     if out:
         print("all: end-wall |err| % median/p90 (frames) per range m  " + "  ".join(out))
 
