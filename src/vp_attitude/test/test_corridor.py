@@ -33,7 +33,7 @@ PARAMS = CorridorParams(**yaml.safe_load(CONFIG.read_text())
 def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: bool = True,
                    end_wall: bool = True, end_junction: bool = True, marking: bool = False,
                    cabinet: tuple[float, float] | None = None, pale_left: bool = False,
-                   start_wall: float | None = None, band: bool = False) -> list:
+                   start_wall: float | None = None, band: bool = False, pale_end: bool = False) -> list:
     """(start, end, label) world segments of a corridor along x that turns left at its end.
     `marking`: a painted stripe 6 cm wide, 0.3 m inside the left wall; `cabinet`: (x0, x1) of a
     cabinet 0.45 m deep along the left wall, hiding its junction, skirting and the floor there;
@@ -41,7 +41,8 @@ def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: 
     foot between the tile shades); `start_wall`: x of the wall the corridor starts at (its foot and
     its skirting's top edge across the corridor), else the side walls run on behind the camera;
     `band`: a dark border band 0.387-0.45 m inside the right wall, the floor joints unseen on it and
-    beyond it (a lobby's stone border)."""
+    beyond it (a lobby's stone border); `pale_end`: the end wall's foot seen only against the dark
+    tiles, in 0.4 m pieces a tile apart, and no skirting edge (a pale skirting on a checkered floor)."""
     half = W / 2
     start = -5.0 if start_wall is None else start_wall
     segs = []
@@ -59,9 +60,11 @@ def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: 
             segs += [([x0, side * half, 0.0], [x1, side * half, 0.0], 0) for x0, x1 in pieces]
             segs.append(([a, side * (half - SKIRT_IN), SKIRT_UP], [b, side * (half - SKIRT_IN), SKIRT_UP], 0))
             segs.append(([a, side * half, 1.0], [b, side * half, 1.0], 0))                 # dado rail
-    if end_wall and end_junction:
+    if pale_end:
+        segs += [([END, y, 0.0], [END, y + 0.4, 0.0], 1) for y in np.arange(-half + 0.05, half + W, 1.0)]
+    elif end_wall and end_junction:
         segs.append(([END, -half, 0.0], [END, half + W, 0.0], 1))                          # end wall junction
-    if end_wall:
+    if end_wall and not pale_end:
         segs.append(([END - SKIRT_IN, -half, SKIRT_UP], [END - SKIRT_IN, half + W, SKIRT_UP], 1))
         segs.append(([OPEN, half, 0.0], [OPEN, half + W, 0.0], 1))                         # side corridor's wall
     if marking:
@@ -283,6 +286,18 @@ def test_a_junction_seen_in_pieces_is_joined_by_its_skirting() -> None:
     assert_walls_placed(fly(np.arange(24.0, 33.0, 0.8), y=0.15, pale_left=True)[1:], 0.01, 0.02)
 
 
+def test_a_held_end_wall_seen_near_only_in_pieces_is_placed_by_them() -> None:
+    """The end wall seen whole from 12 to 6 m, then, 4.5 to 2.5 m ahead, only its foot in pieces a
+    tile apart: the pieces place it where its track holds it. The floor tiles' joints, also in
+    pieces and across the corridor, lie half a tile or more from it and stay out."""
+    tracker = CorridorTracker(PARAMS)
+    for k, (x, pale) in enumerate([(x, False) for x in range(28, 35)] + [(x, True) for x in (35.5, 36.5, 37.0, 37.5)]):
+        lines, cam, R_odom_cam = frame([x, 0.1, 1.5], seed=k, pale_end=pale)
+        pose = corridor_pose(lines, cam, R_odom_cam, 1e-4, tracker)
+        if k > 0:
+            assert pose.end_m == pytest.approx(END - cam[0], rel=0.02), (x, pale)
+
+
 def test_a_held_end_wall_gives_way_only_to_a_line_three_frames_agree_on() -> None:
     """A guide line 0.7 m nearer in two frames leaves the held end wall; in three it takes its place.
     A side line (two frames) switches after two."""
@@ -294,3 +309,17 @@ def test_a_held_end_wall_gives_way_only_to_a_line_three_frames_agree_on() -> Non
     assert end.value == pytest.approx(2.3)
     side = LineTrack(1, 1.2)
     assert [side.update(0.9, 0.08) for _ in range(2)] == [False, True] and side.value == pytest.approx(0.9)
+
+
+def test_an_end_wall_held_from_far_gives_way_in_two_frames_to_a_line_beyond_it_seen_nearer() -> None:
+    """An end wall held from a pick 9 m ahead (variance 16 times this one's) gives way in two frames
+    to a line 1 m beyond it, as an empty track would; a line nearer than the held one, however well
+    seen, still needs three."""
+    far, near = 0.4 ** 2, 0.1 ** 2
+    end = LineTrack(0)
+    assert [end.update(9.0, 0.45, END_SWITCH_FRAMES, far) for _ in range(2)] == [False, True]
+    end.move(np.array([4.0, 0.0, 0.0]))
+    assert [end.update(6.0, 0.3, END_SWITCH_FRAMES, near) for _ in range(2)] == [False, True]
+    assert end.value == pytest.approx(6.0) and end.variance == pytest.approx(near)
+    held = LineTrack(0, 6.0, variance=far)
+    assert [held.update(5.0, 0.25, END_SWITCH_FRAMES, near) for _ in range(3)] == [False, False, True]

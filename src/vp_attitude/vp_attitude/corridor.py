@@ -107,7 +107,8 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     joined = pieces.joined_pieces([c for c in floor_lines if c.hi - c.lo < p.min_length_m], floor_sides, h,
                                  lines.pixel_rad, p.min_length_m)
     floor_sides += [c for c in joined if tracker.at_wall(math.copysign(1.0, c.position), c.position)]
-    across = junctions.candidates(*args, across_planes, 1, True, h, p)
+    across_all = junctions.candidates(*args, across_planes, 1, True, h, p, min_length=0.0)
+    across = [c for c in across_all if c.hi - c.lo >= p.min_length_m]
     if tracker.first_frame:
         start_width = walls_across.start_wall_width(across, h, tracker.skirting_m, 0.5 * p.side_gate_m)
         if start_width is not None:
@@ -137,9 +138,11 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     left, right = _span(seen, tracker, lateral[0])
     side_end = max((c.hi for c in sides.values() if c is not None), default=None)
     tracker.note_skirting([pick.skirting_m for pick in picks.values()])
-    end = walls_across.end_wall(across, left, right, side_end, 0.5 * p.side_gate_m, skirting[:3])
+    end = walls_across.end_wall(across, left, right, side_end, 0.5 * p.side_gate_m, skirting[:3]) or \
+        walls_across.end_wall_in_pieces([c for c in across_all if c.hi - c.lo < p.min_length_m], tracker.held("end"),
+                                        left, right, p.side_gate_m, h, lines.pixel_rad, p.min_length_m)
     if end is not None and not tracker.track("end", 0, end.position, p.end_gate_ratio * end.position,
-                                             END_SWITCH_FRAMES):
+                                             END_SWITCH_FRAMES, end.variance):
         end = None
     end_var = end.variance + (end.position / h) ** 2 * height_var if end else UNSEEN
     opening = _opening(seen, end, tracker.width, p)

@@ -35,6 +35,7 @@ class LineTrack:
     value: float | None = None
     pending: float | None = None
     run: int = 0
+    variance: float = 0.0       # of the pick that last placed `value`
 
     def move(self, delta_C: np.ndarray) -> None:
         """The camera moved by delta_C (corridor frame): the line moved by -delta_C relative to it."""
@@ -42,18 +43,22 @@ class LineTrack:
         self.value = None if self.value is None else self.value - d
         self.pending = None if self.pending is None else self.pending - d
 
-    def update(self, pick: float | None, gate: float, switch_frames: int = 2) -> bool:
-        """Whether `pick` is consistent across frames: with the track, or with the previous frame's
-        pick; a track already held gives way to another line once `switch_frames` consecutive
-        frames agree on it."""
+    def update(self, pick: float | None, gate: float, switch_frames: int = 2, variance: float = 0.0) -> bool:
+        """Whether `pick` (of `variance`) is consistent across frames: with the track, or with the
+        previous frame's pick; a track already held gives way to another line once `switch_frames`
+        consecutive frames agree on it, or two, as an empty track, when that line lies beyond it (a
+        held wall would hide it) and the held one was placed by a pick over OUTRESOLVED_RATIO times as
+        uncertain."""
         if pick is None:
             return False
         if self.value is not None and abs(pick - self.value) <= gate:
-            self.value, self.pending, self.run = pick, None, 0
+            self.value, self.variance, self.pending, self.run = pick, variance, None, 0
             return True
         self.run = self.run + 1 if self.pending is not None and abs(pick - self.pending) <= gate else 1
-        if self.run >= (2 if self.value is None else switch_frames):
-            self.value, self.pending, self.run = pick, None, 0
+        beyond = self.value is not None and abs(pick) > abs(self.value)
+        outresolved = self.value is None or (beyond and self.variance > OUTRESOLVED_RATIO * variance)
+        if self.run >= (2 if outresolved else switch_frames):
+            self.value, self.variance, self.pending, self.run = pick, variance, None, 0
             return True
         self.pending = pick
         return False
@@ -160,10 +165,16 @@ class CorridorTracker:
         camera; -inf in the first corridor."""
         return -self.travelled
 
-    def track(self, name: str, axis: int, pick: float, gate: float, switch_frames: int = 2) -> bool:
+    def track(self, name: str, axis: int, pick: float, gate: float, switch_frames: int = 2,
+              variance: float = 0.0) -> bool:
         """Whether this frame's pick for the line `name` agrees with the previous frames
         (`LineTrack.update`)."""
-        return self.tracks.setdefault(name, LineTrack(axis)).update(pick, gate, switch_frames)
+        return self.tracks.setdefault(name, LineTrack(axis)).update(pick, gate, switch_frames, variance)
+
+    def held(self, name: str) -> float | None:
+        """Where the track of the line `name` holds it relative to the camera; None if nowhere."""
+        track = self.tracks.get(name)
+        return None if track is None else track.value
 
     def at_wall(self, side: float, position: float) -> bool:
         """Whether a junction pick of `side` lies at that side's tracked wall (True before any)."""
@@ -250,6 +261,14 @@ MARKING_ASSOCIATE_M = 0.04
 
 MARKING_MEMORY_FRAMES = 10
 """A line not seen for this many frames is forgotten."""
+
+OUTRESOLVED_RATIO = 4.0
+"""A held line placed by a pick over this many times as uncertain as a new one beyond it gives way
+to that one as an empty track would (a floor line's variance grows as its distance to the fourth
+power: a pick at under 0.7 times the distance). furnished_pale_gallery's end wall, held from tile
+joints merged into one line 9-18 m ahead, 1.5 m before the wall, turned away the wall itself at 5.8
+and 4.9 m. A line nearer than the held one still waits END_SWITCH_FRAMES: a runner's end 0.4 m
+before furnished_hotel_runner's end wall, picked 3.6 and 2.6 m ahead, would have taken it."""
 
 END_SWITCH_FRAMES = 3
 """Consecutive frames that must agree on another line before a held end wall gives way to it: a

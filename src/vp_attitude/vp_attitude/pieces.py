@@ -22,15 +22,19 @@ def joined_pieces(pieces: list[Candidate], lines: list[Candidate], h: float, pix
     among the long `lines` (`is_skirting_of`, `_lone_top`): a tile joint, the other floor line that
     comes in pieces, has none, unless it lies that near a wall's foot seen whole. None at h <= 0
     (odometry on or under the floor)."""
+    return [line for line in joined(pieces, h, pixel) if line.hi - line.lo >= min_length and
+            any(_lone_top(line, t, lines) for t in lines if is_skirting_of(t.position, line.position))]
+
+
+def joined(pieces: list[Candidate], h: float, pixel: float) -> list[Candidate]:
+    """The `pieces` joined into lines: those within PIECE_PX pixels' angle of one another
+    (`junctions.cluster`), in the order of their positions. None at h <= 0."""
     out, rest = [], sorted(pieces, key=lambda c: c.position) if h > 0.0 else []
     while rest:
         a = abs(rest[0].position)
         tol = (h * h + a * a) / h * PIECE_PX * pixel
-        line = cluster(rest, tol)
+        out.append(cluster(rest, tol))
         rest = [c for c in rest if abs(c.position - rest[0].position) > tol]
-        tops = [t for t in lines if is_skirting_of(t.position, line.position)]
-        if line.hi - line.lo >= min_length and any(_lone_top(line, t, lines) for t in tops):
-            out.append(line)
     return out
 
 

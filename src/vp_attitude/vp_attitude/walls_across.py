@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 
 from .junctions import RESOLVED_PX, Candidate, is_skirting_of, physical_lines, skirting_px
+from .pieces import joined
 
 PAIR_RATIO = (1.03, 1.25)
 """Two across lines this many times apart are the skirting's foot and top (the skirting's h / (h - s)
@@ -51,6 +52,21 @@ def end_wall(cands: list[Candidate], left: float, right: float, side_end: float 
     if side_end is not None and is_skirting_of(best.position, side_end):
         return Candidate(side_end, best.variance, best.lo, best.hi, best.support)
     return best
+
+
+def end_wall_in_pieces(pieces: list[Candidate], held: float | None, left: float, right: float, gate: float,
+                       h: float, pixel: float, min_length: float) -> Candidate | None:
+    """The end wall's floor junction seen only in pieces, where its track holds it (`held`, carried by
+    the odometry): the short across `pieces` joined (`pieces.joined`) that span `min_length` inside
+    the corridor, within `gate` metres of it; the nearest to it. A pale skirting on a checkered floor
+    shows its foot against the dark tiles only (furnished_pale_gallery, 2.6 m before its end wall:
+    pieces 0.4 m long, a tile apart); a tile joint or a runner's end, the other across lines in
+    pieces, lie a tile or more from the wall. None while the track holds no end wall."""
+    if held is None or held <= 0.0:
+        return None
+    near = [c for c in joined(pieces, h, pixel)
+            if abs(c.position - held) <= gate and min(c.hi, left) - max(c.lo, right) >= min_length]
+    return min(near, key=lambda c: abs(c.position - held), default=None)
 
 
 START_WALL_M = 2.0
