@@ -14,7 +14,7 @@ planner_node:
     corridor_source: vision     # the corridor pose the centre line and the end wall come from: vision (/vp_attitude/corridor) | navigation (/navigation/corridor, the fused navigation's own, from its map; needs dynamics_node navigation fused)
     centre_jump_m: 0.5          # a corridor pose moving the known centre line by more than this is ignored, counted as an outlier, metres
     end_wall_range_m: 8.0       # an end wall counts for the turn and the stop only when seen nearer than this (a floor tile line picked 13-15 m ahead, twice, took a T265 flight's turn 12 m early), metres
-    drift_lead: 0.5             # the measured centre line is carried this far along its drift in the odometry frame (from the last two corridor poses), vision updates
+    drift_lead: 0.25            # the measured centre line is carried this far along its drift in the odometry frame (from the last two corridor poses), vision updates (benchmarks/eval_centre_drift.py; setpoint_planner README)
     wall_margin_m: 0.8          # every setpoint stays this far inside the walls the vision placed (side walls: centre line and tracked width; end wall: any sighting): the vehicle's radius, 0.48 m (quad_dynamics dynamics_node collision_radius_m: arm d 0.315 + rotor r 0.165 of quadrotor.yaml), plus 0.32 m for the tracking error on the drifting estimate (lateral deviation under 0.1 m) and the vision's end-wall error (about 10 % too far at 320x240), metres
     max_fallbacks: 2            # rejected frames in a row that still advance on the last accepted corridor rotation (the seed's fallback); after them the setpoint holds
     vision_timeout_s: 5.0       # no accepted frame for this much sim time (since the first vision instant if none): failsafe landing, s

@@ -143,17 +143,14 @@ class CorridorPlanner:
     def _centre(self) -> None:
         """With lateral_source 'vision': the setpoint onto the centre line (its lateral part). A measured
         line is carried along the drift its last two poses showed (the odometry's drift moves it in the
-        odometry frame) to drift_lead vision updates after this one: the setpoint holds for a whole
-        update while the odometry keeps drifting. Over missed poses, by one update more at most: the
-        drift stays correlated over about one update (lag-1 correlation 0.2-0.8 in mems). The fused
+        odometry frame), drift_lead vision updates past its pose: the setpoint holds for a whole update
+        while the odometry keeps drifting, but the drift's lag-1 correlation is only 0.2-0.6 (mems) and
+        each pose's error enters the drift twice. Missed poses carry it no further. The fused
         navigation's centre line does not drift in its frame: its map moves with its estimate, and the
         flight computer carries the setpoint along (params.centre_drifts False)."""
         if self.params.lateral_source == "vision" and self.centre_line is not None:
             lateral = self.axes()[1]
-            centre = self.centre_line
-            if self.centre_measured:
-                ahead = min(self.counters.updates - self.centre_update, 1) + self.params.drift_lead
-                centre = centre + self.centre_drift * ahead * lateral
+            centre = self.centre_line + self.centre_drift * self.params.drift_lead * lateral
             self.setpoint -= float(lateral @ (self.setpoint - centre)) * lateral
 
     def _waits_on_centre_line(self, position: np.ndarray) -> bool:

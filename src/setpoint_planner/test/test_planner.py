@@ -174,8 +174,8 @@ def test_vision_trigger_takes_the_turn_and_stops_from_the_end_wall_distance(turn
     sp = planner.advance_setpoint(np.array([38.8, sign * 8.0, 1.5]), R_turned, R_BASE_CAM, perfect_vision(R_turned),
                                   0.1, None)
     assert planner.phase is Phase.COMPLETE  # 2.0 m from the new end wall, under stop_distance_m
-    # where it is, on the centre line: the last pose's, carried on along the drift of the last two
-    np.testing.assert_allclose(sp.position, [38.8 - sign * 0.05, sign * 8.0, 1.5], atol=1e-9)
+    # where it is, on the last pose's centre line (drift_lead 0; a missed pose carries it no further)
+    np.testing.assert_allclose(sp.position, [38.8, sign * 8.0, 1.5], atol=1e-9)
 
 
 def test_the_held_turn_point_follows_the_first_corridors_pose_while_the_vehicle_yaws():
@@ -207,7 +207,7 @@ def test_the_held_turn_point_follows_the_first_corridors_pose_while_the_vehicle_
 def test_the_centre_line_is_carried_along_the_drift_of_the_last_two_poses():
     """The odometry drifts 4 cm per update to the right: the vision's centre line moves 4 cm left
     per update in the odometry frame. Once two poses measured it, the setpoint leads it by half an
-    update (drift_lead 0.5), and missed poses carry it one more update at most."""
+    update (drift_lead 0.5); missed poses carry it no further."""
     planner = CorridorPlanner(params(lateral="vision", drift_lead=0.5))
     R = np.eye(3)
     for k in range(3):
@@ -215,10 +215,9 @@ def test_the_centre_line_is_carried_along_the_drift_of_the_last_two_poses():
                                       fix(-0.04 * k))
     assert planner.centre_drift == pytest.approx(0.04)
     assert sp.position[1] == pytest.approx(0.08 + 0.5 * 0.04, abs=1e-9)
-    sp = planner.advance_setpoint(np.array([3.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, None)
-    assert sp.position[1] == pytest.approx(0.08 + 1.5 * 0.04, abs=1e-9)
-    sp = planner.advance_setpoint(np.array([3.5, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, None)
-    assert sp.position[1] == pytest.approx(0.08 + 1.5 * 0.04, abs=1e-9)  # one update more at most
+    for x in (3.0, 3.5):
+        sp = planner.advance_setpoint(np.array([x, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, None)
+        assert sp.position[1] == pytest.approx(0.08 + 0.5 * 0.04, abs=1e-9)
     sp = planner.advance_setpoint(np.array([4.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, fix(-0.2))
     assert planner.centre_drift == pytest.approx(0.04) and sp.position[1] == pytest.approx(0.22, abs=1e-9)
 
