@@ -33,7 +33,8 @@ PARAMS = CorridorParams(**yaml.safe_load(CONFIG.read_text())
 def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: bool = True,
                    end_wall: bool = True, end_junction: bool = True, marking: bool = False,
                    cabinet: tuple[float, float] | None = None, pale_left: bool = False,
-                   start_wall: float | None = None, band: bool = False, pale_end: bool = False) -> list:
+                   start_wall: float | None = None, band: bool = False, pale_end: bool = False,
+                   hidden_foot: tuple[float, float] | None = None) -> list:
     """(start, end, label) world segments of a corridor along x that turns left at its end.
     `marking`: a painted stripe 6 cm wide, 0.3 m inside the left wall; `cabinet`: (x0, x1) of a
     cabinet 0.45 m deep along the left wall, hiding its junction, skirting and the floor there;
@@ -42,7 +43,9 @@ def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: 
     its skirting's top edge across the corridor), else the side walls run on behind the camera;
     `band`: a dark border band 0.387-0.45 m inside the right wall, the floor joints unseen on it and
     beyond it (a lobby's stone border); `pale_end`: the end wall's foot seen only against the dark
-    tiles, in 0.4 m pieces a tile apart, and no skirting edge (a pale skirting on a checkered floor)."""
+    tiles, in 0.4 m pieces a tile apart, and no skirting edge (a pale skirting on a checkered floor);
+    `hidden_foot`: (x0, x1) of the left junction unseen, its skirting's top edge seen (shelving's
+    plinth in front of the foot)."""
     half = W / 2
     start = -5.0 if start_wall is None else start_wall
     segs = []
@@ -57,6 +60,8 @@ def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: 
             segs.append(([cabinet[0], half - CABINET, 0.0], [cabinet[1], half - CABINET, 0.0], 0))
         for a, b in [(a, b) for a, b in spans if b > a] if on else ():
             pieces = [(x, x + 0.45) for x in np.arange(a, b, 0.5)] if pale_left and side > 0 else [(a, b)]
+            if hidden_foot is not None and side > 0:
+                pieces = [(x0, x1) for x0, x1 in ((a, hidden_foot[0]), (hidden_foot[1], b)) if x1 > x0]
             segs += [([x0, side * half, 0.0], [x1, side * half, 0.0], 0) for x0, x1 in pieces]
             segs.append(([a, side * (half - SKIRT_IN), SKIRT_UP], [b, side * (half - SKIRT_IN), SKIRT_UP], 0))
             segs.append(([a, side * half, 1.0], [b, side * half, 1.0], 0))                 # dado rail
@@ -247,6 +252,19 @@ def test_a_cabinet_from_the_start_wall_on_leaves_the_offset_right() -> None:
         assert pose.lateral_source == "floor_right"
         assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
     assert all(pose.lateral_source != "floor_pair" for pose, _ in poses)
+
+
+def test_a_lone_top_edge_that_widens_the_pair_is_placed_at_its_foot() -> None:
+    """The left junction unseen from the start wall on, its skirting's top edge seen (the camera 1 m
+    up): taken for the foot, it widens the pair by 4.5 %, inside the 10 % a pair may differ, and in
+    the frames before the skirting's height counts as measured nothing tells it (the offset 7 cm
+    off). Taken for the top edge, placed back at its foot, the pair is of the start wall's width:
+    width and offsets stay right."""
+    poses = fly(np.arange(21.0, 25.0, 0.8), y=-0.1, z=1.0, start_wall=20.0, hidden_foot=(19.0, 36.0))
+    for pose, cam in poses[1:]:
+        assert pose.lateral_source == "floor_pair"
+        assert pose.lateral_m == pytest.approx(cam[1], abs=0.01)
+        assert pose.width_m == pytest.approx(W, abs=0.02)
 
 
 def test_a_border_band_inside_a_wall_gives_way_to_the_pair_of_the_tracked_width() -> None:

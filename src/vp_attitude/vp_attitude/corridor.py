@@ -129,7 +129,8 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
                                            skirting)
         options[s] = [(c, v.kind == "junction", u) for c, v, m, u in zip(own, verdicts, marked, unmarked)
                       if not m and any(junctions.is_skirting_of(t.position, c.position) for t in own)]
-    picks = _paired_to_width(picks, options, tracker.width)
+    picks = _paired_to_width(junctions.lone_top_to_width(picks, tracker.width, skirting, REPAIR_TOLERANCE), options,
+                             tracker.width)
     sides = {s: pick.line for s, pick in picks.items()}
     seen = {s: c for s, c in sides.items()
             if c is not None and tracker.track(f"floor{s:+.0f}", 1, c.position, p.side_gate_m)}
