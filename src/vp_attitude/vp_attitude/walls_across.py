@@ -60,8 +60,9 @@ def end_wall_in_pieces(pieces: list[Candidate], held: float | None, left: float,
     the odometry): the short across `pieces` joined (`pieces.joined`) that span `min_length` inside
     the corridor, within `gate` metres of it; the nearest to it. A pale skirting on a checkered floor
     shows its foot against the dark tiles only (furnished_pale_gallery, 2.6 m before its end wall:
-    pieces 0.4 m long, a tile apart); a tile joint or a runner's end, the other across lines in
-    pieces, lie a tile or more from the wall. None while the track holds no end wall."""
+    pieces 0.4 m long, a tile apart); the other across lines in pieces lie farther from the wall
+    than the gate (there the nearest tile joint, 0.5 m; furnished_hotel_runner's runner end, 0.4 m).
+    None while the track holds no end wall."""
     if held is None or held <= 0.0:
         return None
     near = [c for c in joined(pieces, h, pixel)
