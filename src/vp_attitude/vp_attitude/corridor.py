@@ -129,11 +129,11 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
                                            skirting)
         options[s] = [(c, v.kind == "junction", u) for c, v, m, u in zip(own, verdicts, marked, unmarked)
                       if not m and any(junctions.is_skirting_of(t.position, c.position) for t in own)]
-    picks = _paired_to_width(junctions.lone_top_to_width(picks, tracker.width, skirting, REPAIR_TOLERANCE), options,
-                             tracker.width)
+    picks = _paired_to_width(picks, options, tracker.width)
     sides = {s: pick.line for s, pick in picks.items()}
     seen = {s: c for s, c in sides.items()
             if c is not None and tracker.track(f"floor{s:+.0f}", 1, c.position, p.side_gate_m)}
+    seen = junctions.lone_top_to_width(seen, picks, tracker.width, skirting, REPAIR_TOLERANCE)
     lateral = _lateral(seen, picks, h, height_var, tracker,
                        junctions.candidates(*args, along_planes, 0, False, 1.0, p))
     left, right = _span(seen, tracker, lateral[0])

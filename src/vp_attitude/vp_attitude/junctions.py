@@ -253,31 +253,30 @@ def side_junction(own: list[Candidate], kinds: list[str], marked: list[bool], un
     return SidePick(line, solid, clear, None)
 
 
-def lone_top_to_width(picks: dict[float, SidePick], width: float | None, skirting: tuple[float, float, float, bool],
-                      tolerance: float) -> dict[float, SidePick]:
-    """The sides' picks, or where their width differs from the tracked `width` by over `tolerance`
-    of it, with a lone pick (no skirting's top edge beside it) taken for its skirting's top edge and
-    placed back at its foot, h / (h - s) nearer, if that brings the width within `tolerance` (of two,
-    the nearer fit). Along shelving the foot goes unseen and its top edge, taken for it, put the
-    wall 13 cm out (furnished_library_stacks: the width went from 2.96 to 3.06 m, and every later
-    offset from one wall 5 cm off, four frames before the skirting's height counted as measured)."""
+def lone_top_to_width(seen: dict[float, Candidate], picks: dict[float, SidePick], width: float | None,
+                      skirting: tuple[float, float, float, bool], tolerance: float) -> dict[float, Candidate]:
+    """The sides' junctions `seen` (consistent over frames), or where their width differs from the
+    tracked `width` by over `tolerance` of it, with a lone one (its pick has no skirting's top edge
+    beside it) taken for its skirting's top edge and placed back at its foot, h / (h - s) nearer, if
+    that brings the width within `tolerance` (of two, the nearer fit). Along shelving the foot goes
+    unseen and its top edge, taken for it, put the wall 13 cm out (furnished_library_stacks: the
+    width went from 2.96 to 3.06 m, and every later offset from one wall 5 cm off, four frames
+    before the skirting's height counted as measured). The line tracks follow the lines as seen:
+    the same edge is taken for its foot in one frame and not in the next."""
     s, h = skirting[:2]
-    left, right = picks[1.0].line, picks[-1.0].line
-    if width is None or left is None or right is None or abs(
-            left.position - right.position - width) <= tolerance * width:
-        return picks
+    if width is None or len(seen) != 2 or abs(seen[1.0].position - seen[-1.0].position - width) <= tolerance * width:
+        return seen
     fits = []
-    for side, other in ((1.0, right), (-1.0, left)):
-        pick = picks[side]
-        foot = pick.line.position * (h - s) / h
-        misfit = abs(abs(foot - other.position) - width)
-        if pick.skirting_m is None and misfit <= tolerance * width:
-            line = Candidate(foot, pick.line.variance, pick.line.lo, pick.line.hi, pick.line.support)
-            fits.append((misfit, side, SidePick(line, pick.solid, pick.unmarked, None)))
+    for side in (1.0, -1.0):
+        line = seen[side]
+        foot = line.position * (h - s) / h
+        misfit = abs(abs(foot - seen[-side].position) - width)
+        if picks[side].skirting_m is None and misfit <= tolerance * width:
+            fits.append((misfit, side, Candidate(foot, line.variance, line.lo, line.hi, line.support)))
     if not fits:
-        return picks
-    _, side, pick = min(fits, key=lambda e: e[0])
-    return {**picks, side: pick}
+        return seen
+    _, side, foot = min(fits, key=lambda e: e[0])
+    return {**seen, side: foot}
 
 
 def skirting_px(s: float, h: float, distance: float, pixel: float) -> float:
