@@ -136,15 +136,9 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     seen = junctions.lone_top_to_width(seen, picks, tracker.width, skirting, REPAIR_TOLERANCE)
     lateral = _lateral(seen, picks, h, height_var, tracker,
                        junctions.candidates(*args, along_planes, 0, False, 1.0, p))
-    left, right = _span(seen, tracker, lateral[0])
     side_end = max((c.hi for c in sides.values() if c is not None), default=None)
     tracker.note_skirting([pick.skirting_m for pick in picks.values()])
-    end = walls_across.end_wall(across, left, right, side_end, 0.5 * p.side_gate_m, skirting[:3]) or \
-        walls_across.end_wall_in_pieces([c for c in across_all if c.hi - c.lo < p.min_length_m], tracker.held("end"),
-                                        left, right, p.side_gate_m, h, lines.pixel_rad, p.min_length_m)
-    if end is not None and not tracker.track("end", 0, end.position, p.end_gate_ratio * end.position,
-                                             END_SWITCH_FRAMES, end.variance):
-        end = None
+    end = _end_wall(across_all, _span(seen, tracker, lateral[0]), side_end, skirting, tracker)
     end_var = end.variance + (end.position / h) ** 2 * height_var if end else UNSEEN
     opening = _opening(seen, end, tracker.width, p)
     return CorridorPose(
@@ -154,6 +148,22 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
         opening_m=opening[0], opening_var=opening[1], opening_side=opening[2],
         width_m=tracker.width if tracker.width is not None else math.nan, width_var=tracker.width_var,
         lateral_source=lateral[2])
+
+
+def _end_wall(across: list[Candidate], span: tuple[float, float], side_end: float | None, skirting: tuple,
+              tracker: CorridorTracker) -> Candidate | None:
+    """The end wall's floor junction among the floor lines `across` (`walls_across.end_wall`; seen
+    only in pieces, where its track holds it: `end_wall_in_pieces`), if it agrees with the frames
+    before; `span`: the left and right walls (`_span`)."""
+    p, (_, h, pixel, _) = tracker.params, skirting
+    long = [c for c in across if c.hi - c.lo >= p.min_length_m]
+    short = [c for c in across if c.hi - c.lo < p.min_length_m]
+    end = walls_across.end_wall(long, *span, side_end, 0.5 * p.side_gate_m, skirting[:3]) or \
+        walls_across.end_wall_in_pieces(short, tracker.held("end"), *span, p.side_gate_m, h, pixel, p.min_length_m)
+    if end is None or not tracker.track("end", 0, end.position, p.end_gate_ratio * end.position, END_SWITCH_FRAMES,
+                                        end.variance):
+        return None
+    return end
 
 
 def _lateral(seen: dict, picks: dict, h: float, h_var: float, tracker: CorridorTracker,
