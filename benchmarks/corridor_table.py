@@ -16,7 +16,7 @@ import numpy as np
 
 from corridor_bringup.corridor_report import corridor_errors, read_corridor
 from corridor_bringup.run_data import read_run
-from corridor_world.scene import load_scene
+from corridor_world.scene import Scene, load_scene
 
 END_BINS_M = (0.0, 3.0, 6.0, 9.0, 12.0, 15.0)
 
@@ -25,11 +25,17 @@ def fmt(value, spec: str = ".3f") -> str:
     return "–" if value is None else format(value, spec)
 
 
+def flight_scene(flight: Path) -> Scene:
+    """A campaign flight's scene (its summary.json's): benchmarks/scenes/NAME.yaml, else the packaged one."""
+    name = json.loads((flight / "summary.json").read_text())["scene"]
+    own = Path(__file__).resolve().parent / "scenes" / f"{name}.yaml"
+    return load_scene(str(own) if own.exists() else name)
+
+
 def row(flight: Path) -> str:
     """The flight's table row (its summary.json and its bag)."""
     s = json.loads((flight / "summary.json").read_text())
-    own = Path(__file__).resolve().parent / "scenes" / f"{s['scene']}.yaml"
-    scene = load_scene(str(own) if own.exists() else s["scene"])
+    scene = flight_scene(flight)
     _, err = corridor_errors(read_corridor(flight), read_run(flight), scene)
     lat = np.abs(err[:, 1][np.isfinite(err[:, 1])]) if len(err) else np.zeros(0)
     end_pct = np.abs(err[:, 0]) if len(err) else np.zeros(0)

@@ -15,26 +15,18 @@ odometry's drift does not depend on the small lateral corrections, so open loop 
 from __future__ import annotations
 
 import argparse
-import json
 import math
 from pathlib import Path
 
 import numpy as np
+from corridor_table import flight_scene
 
-from corridor_bringup.corridor_report import _corridor_of, read_corridor
+from corridor_bringup.corridor_report import corridor_errors, corridor_of, read_corridor
 from corridor_bringup.run_data import RunData, read_run
-from corridor_world.scene import Scene, load_scene
-from fisheye_camera.mount import p_world_cam
+from corridor_world.scene import Scene
 
-SCENES = Path(__file__).resolve().parent / "scenes"
 JUMP_M = 0.5
 """A pose moving the line by more than this is ignored (the planner's centre_jump_m)."""
-
-
-def _scene(name: str) -> Scene:
-    """A flight's scene: the packaged one, else benchmarks/scenes/NAME.yaml."""
-    local = SCENES / f"{name}.yaml"
-    return load_scene(str(local) if local.exists() else name)
 
 
 def _odom_error(run: RunData, perp: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -47,20 +39,16 @@ def _odom_error(run: RunData, perp: np.ndarray, t: np.ndarray) -> np.ndarray:
 def measured_lines(flight: Path) -> tuple[list[tuple[int, float, float]], RunData, Scene]:
     """(corridor, t_k, where the corridor pose puts the centre line in /odom's frame along the
     corridor's left normal, NaN unseen) at each vision instant, the run and its scene. The true line
-    lies where /odom's error puts it (`_odom_error`)."""
-    summary = json.loads((flight / "summary.json").read_text())
-    scene, bag = _scene(summary["scene"]), flight / f"{flight.name}.mcap"
-    run, cr = read_run(bag), read_corridor(bag)
+    lies where /odom's error puts it (`_odom_error`); the pose's line, that far off by the lateral
+    offset's error (`corridor_errors`)."""
+    scene, run, cr = flight_scene(flight), read_run(flight), read_corridor(flight)
+    axis_at = dict(zip(cr.t, map(tuple, cr.axis)))
     rows = []
-    for (axis, sign), t, (_, lateral, _) in zip(cr.axis, cr.t, cr.values):
-        i = _corridor_of(scene, axis, sign) if axis >= 0 else None
-        if i is None:
-            continue
-        c = scene.corridors[i]
-        k = min(int(np.searchsorted(run.t, t)), len(run.t) - 1)
-        true_offset = (p_world_cam(run.R_world_base[k], run.position[k])[:2] - c.start) @ c.perp
-        error = float(_odom_error(run, c.perp, np.array([t]))[0])
-        rows.append((i, float(t), error - (lateral - true_offset)))
+    for t, err in zip(*corridor_errors(cr, run, scene)):
+        axis, sign = axis_at[t]
+        i = corridor_of(scene, axis, sign) if axis >= 0 else None
+        if i is not None:
+            rows.append((i, float(t), float(_odom_error(run, scene.corridors[i].perp, np.array([t]))[0]) - err[1]))
     return rows, run, scene
 
 

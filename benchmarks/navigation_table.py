@@ -16,8 +16,8 @@ import json
 from pathlib import Path
 
 import numpy as np
+from corridor_table import flight_scene
 
-from corridor_world.scene import load_scene
 from quad_dynamics.bag_streams import read_navigation
 from quad_dynamics.navigation_errors import navigation_errors, relative_lateral, true_centre_lines
 from quad_dynamics.params import load_vehicle
@@ -33,8 +33,7 @@ def flight_row(flight: Path) -> dict:
     log = read_navigation(flight)
     errors = navigation_errors(log)
     e = errors.summary()
-    own = Path(__file__).resolve().parent / "scenes" / f"{s['scene']}.yaml"
-    scene = load_scene(str(own) if own.exists() else s["scene"])
+    scene = flight_scene(flight)
     rel = np.zeros(0)
     if "filter_start" in log.simulator:  # a fused flight: its map, from a replay (the same as online)
         r = replay(log, *flight_settings(log), load_vehicle().g)

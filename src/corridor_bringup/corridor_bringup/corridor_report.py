@@ -66,7 +66,7 @@ def _truth_at(run: RunData, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return cams, ok
 
 
-def _corridor_of(scene: Scene, axis: int, sign: float) -> int | None:
+def corridor_of(scene: Scene, axis: int, sign: float) -> int | None:
     """The scene corridor whose direction is the world axis `axis` with `sign`."""
     for i, c in enumerate(scene.corridors):
         if abs(c.direction[int(axis)] - sign) < 1e-9:
@@ -80,7 +80,7 @@ def corridor_errors(cr: CorridorRun, run: RunData, scene: Scene) -> tuple[np.nda
     cams, ok = _truth_at(run, cr.t)
     out = np.full((int(ok.sum()), 4), np.nan)
     for k, (cam, (axis, sign), (end, lat, h)) in enumerate(zip(cams, cr.axis[ok], cr.values[ok])):
-        i = _corridor_of(scene, axis, sign) if axis >= 0 else None
+        i = corridor_of(scene, axis, sign) if axis >= 0 else None
         if i is None:
             continue
         c = scene.corridors[i]

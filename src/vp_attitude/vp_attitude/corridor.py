@@ -107,10 +107,10 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     joined = pieces.joined_pieces([c for c in floor_lines if c.hi - c.lo < p.min_length_m], floor_sides, h,
                                  lines.pixel_rad, p.min_length_m)
     floor_sides += [c for c in joined if tracker.at_wall(math.copysign(1.0, c.position), c.position)]
-    across_all = junctions.candidates(*args, across_planes, 1, True, h, p, min_length=0.0)
-    across = [c for c in across_all if c.hi - c.lo >= p.min_length_m]
+    across = junctions.candidates(*args, across_planes, 1, True, h, p, min_length=0.0)  # pieces too
     if tracker.first_frame:
-        start_width = walls_across.start_wall_width(across, h, tracker.skirting_m, 0.5 * p.side_gate_m)
+        start_width = walls_across.start_wall_width([c for c in across if c.hi - c.lo >= p.min_length_m], h,
+                                                    tracker.skirting_m, 0.5 * p.side_gate_m)
         if start_width is not None:
             tracker.update_width(start_width, walls_across.START_WIDTH_SIGMA_M ** 2)
     texture = junctions.floor_texture(rays_C, lines.point_plane, lines.labels, axis, h,
@@ -138,7 +138,7 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
                        junctions.candidates(*args, along_planes, 0, False, 1.0, p))
     side_end = max((c.hi for c in sides.values() if c is not None), default=None)
     tracker.note_skirting([pick.skirting_m for pick in picks.values()])
-    end = _end_wall(across_all, _span(seen, tracker, lateral[0]), side_end, skirting, tracker)
+    end = _end_wall(across, _span(seen, tracker, lateral[0]), side_end, skirting, tracker)
     end_var = end.variance + (end.position / h) ** 2 * height_var if end else UNSEEN
     opening = _opening(seen, end, tracker.width, p)
     return CorridorPose(
@@ -152,7 +152,7 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
 
 def _end_wall(across: list[Candidate], span: tuple[float, float], side_end: float | None, skirting: tuple,
               tracker: CorridorTracker) -> Candidate | None:
-    """The end wall's floor junction among the floor lines `across` (`walls_across.end_wall`; seen
+    """The end wall's floor junction among the floor lines `across`, long and short (`walls_across.end_wall`; seen
     only in pieces, where its track holds it: `end_wall_in_pieces`), if it agrees with the frames
     before; `span`: the left and right walls (`_span`)."""
     p, (_, h, pixel, _) = tracker.params, skirting
