@@ -33,7 +33,7 @@ PARAMS = CorridorParams(**yaml.safe_load(CONFIG.read_text())
 def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: bool = True,
                    end_wall: bool = True, end_junction: bool = True, marking: bool = False,
                    cabinet: tuple[float, float] | None = None, pale_left: bool = False,
-                   start_wall: float | None = None, band: bool = False, pale_end: bool = False,
+                   start_wall: float | None = None, band: tuple[float, float] | None = None, pale_end: bool = False,
                    hidden_foot: tuple[float, float] | None = None) -> list:
     """(start, end, label) world segments of a corridor along x that turns left at its end.
     `marking`: a painted stripe 6 cm wide, 0.3 m inside the left wall; `cabinet`: (x0, x1) of a
@@ -41,8 +41,8 @@ def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: 
     `pale_left`: the left junction seen only in 0.45 m pieces, one per floor tile (a pale skirting's
     foot between the tile shades); `start_wall`: x of the wall the corridor starts at (its foot and
     its skirting's top edge across the corridor), else the side walls run on behind the camera;
-    `band`: a dark border band 0.387-0.45 m inside the right wall, the floor joints unseen on it and
-    beyond it (a lobby's stone border); `pale_end`: the end wall's foot seen only against the dark
+    `band`: (inner, outer) depth inside the right wall of a dark border band's edges, the floor joints
+    unseen on it and beyond it (a lobby's stone border); `pale_end`: the end wall's foot seen only against the dark
     tiles, in 0.4 m pieces a tile apart, and no skirting edge (a pale skirting on a checkered floor);
     `hidden_foot`: (x0, x1) of the left junction unseen, its skirting's top edge seen (shelving's
     plinth in front of the foot)."""
@@ -74,9 +74,9 @@ def corridor_lines(furniture: bool = False, left_wall: bool = True, right_wall: 
         segs.append(([OPEN, half, 0.0], [OPEN, half + W, 0.0], 1))                         # side corridor's wall
     if marking:
         segs += [([-5.0, y, 0.0], [END, y, 0.0], 0) for y in (half - 0.36, half - 0.3)]
-    if band:
-        segs += [([start, -(half - d), 0.0], [END, -(half - d), 0.0], 0) for d in (0.45, 0.387)]
-    floor_from = -(half - 0.45) if band else -half
+    if band is not None:
+        segs += [([start, -(half - d), 0.0], [END, -(half - d), 0.0], 0) for d in band]
+    floor_from = -(half - band[0]) if band is not None else -half
     for y in (-0.6, 0.0, 0.6):                                                             # floor tiles: 0.5 m pieces
         segs += [([x, y, 0.0], [x + 0.45, y, 0.0], 0) for x in np.arange(20.0, END, 0.5)]
     for x in np.arange(20.0, END, 0.5):
@@ -272,7 +272,19 @@ def test_a_border_band_inside_a_wall_gives_way_to_the_pair_of_the_tracked_width(
     edge where a skirting's top edge would be, so it is picked for the right wall. With the width
     from the start wall, the pair of lines with their skirting beside them of that width, the two
     walls, places the centre line."""
-    poses = fly(np.arange(20.0, 30.0, 0.8), y=0.1, start_wall=19.0, band=True)
+    poses = fly(np.arange(20.0, 30.0, 0.8), y=0.1, start_wall=19.0, band=(0.45, 0.387))
+    for pose, cam in poses[2:]:
+        assert pose.lateral_source == "floor_pair"
+        assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)
+        assert pose.width_m == pytest.approx(W, abs=0.05)
+
+
+def test_a_pair_a_few_per_cent_narrow_gives_way_to_the_pair_of_the_tracked_width() -> None:
+    """A border band inside the right wall 0.2 m deep, its outer edge where the inner edge's skirting
+    top would be: the pair with the band's inner edge is 8 % narrower than the start wall's width,
+    inside the 10 % a pair may differ, and taken for the walls it puts the offset 10 cm off. The pair
+    of the walls, of the tracked width, places the centre line."""
+    poses = fly(np.arange(20.0, 30.0, 0.8), y=0.1, start_wall=19.0, band=(0.2, 0.2 - 1.1 * SKIRT_UP / 1.4))
     for pose, cam in poses[2:]:
         assert pose.lateral_source == "floor_pair"
         assert pose.lateral_m == pytest.approx(cam[1], abs=0.02)

@@ -133,7 +133,8 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     sides = {s: pick.line for s, pick in picks.items()}
     seen = {s: c for s, c in sides.items()
             if c is not None and tracker.track(f"floor{s:+.0f}", 1, c.position, p.side_gate_m)}
-    seen = junctions.lone_top_to_width(seen, picks, tracker.width, skirting, REPAIR_TOLERANCE)
+    walls = {s: tracker.held(f"wall{s:+.0f}") for s in (1.0, -1.0)}
+    seen = junctions.lone_top_to_foot(seen, picks, tracker.width, walls, skirting, REPAIR_TOLERANCE)
     lateral = _lateral(seen, picks, h, height_var, tracker,
                        junctions.candidates(*args, along_planes, 0, False, 1.0, p))
     side_end = max((c.hi for c in sides.values() if c is not None), default=None)
@@ -251,12 +252,14 @@ def _paired_to_width(picks: dict, options: dict, width: float | None) -> dict:
     REPAIR_TOLERANCE: the width is one number per corridor, and of the competing pairs of walls'
     lines the one of that width is the walls."""
     left, right = picks[1.0].line, picks[-1.0].line
-    if width is None or left is None or right is None or abs(left.position - right.position - width) <= (
-            WIDTH_TOLERANCE * width):
+    if width is None or left is None or right is None:
+        return picks
+    misfit = abs(left.position - right.position - width)
+    if misfit <= REPAIR_TOLERANCE * width:
         return picks
     pairs = [(abs(a[0].position - b[0].position - width), a, b) for a in options[1.0] for b in options[-1.0]]
     best = min(pairs, key=lambda e: e[0], default=None)
-    if best is None or best[0] > REPAIR_TOLERANCE * width:
+    if best is None or best[0] > REPAIR_TOLERANCE * width or best[0] >= misfit:
         return picks
     return {s: junctions.SidePick(line, solid, clear, None) for s, (line, solid, clear) in zip((1.0, -1.0), best[1:])}
 

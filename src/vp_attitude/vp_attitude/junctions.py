@@ -226,7 +226,9 @@ def side_junction(own: list[Candidate], kinds: list[str], marked: list[bool], un
     marking). Markings are dropped, with any line up to STRIPE_M inside one (a stripe's inner edge:
     beyond it the joints have little room). A wall is told by its skirting first, once the
     skirting's height is measured: the innermost line with the skirting's top edge beside it
-    (`skirting`: its height s, whether measured, the camera's height h and the pixel's angle); else
+    (`skirting`: its height s, whether measured, the camera's height h and the pixel's angle), of a
+    chain of three lines a skirting's ratio apart the outer pair (a tile joint inside the foot, at
+    the ratio, pairs with the foot; the wall above the skirting is bare: furnished_pale_gallery); else
     the innermost (a skirting's or a dado's top edge lies outside it once assumed on the floor), on
     which the skirting is measured if it is solid. Where the skirting spans fewer than RESOLVED_PX
     pixels its foot and top merge into the top edge, which is placed back at its foot; so is a lone
@@ -237,7 +239,10 @@ def side_junction(own: list[Candidate], kinds: list[str], marked: list[bool], un
             if not any(0.0 <= m - abs(c.position) <= STRIPE_M for m in stripes)]
     window = h / (h - s) * (1.0 - SKIRTING_TOLERANCE), h / (h - s) * (1.0 + SKIRTING_TOLERANCE)
     for c, _, clear in kept if measured else ():
-        top = next((t for t in own if window[0] < t.position / c.position < window[1]), None)
+        top = _top_edge(own, c, window)
+        outer = next(((t, u) for t, _, u in kept if top is not None and t is top), None)
+        if outer is not None and _top_edge(own, top, window) is not None:
+            (c, clear), top = outer, _top_edge(own, top, window)
         if top is not None:
             return SidePick(c, True, clear, h * (1.0 - c.position / top.position))
     if not kept:
@@ -253,30 +258,34 @@ def side_junction(own: list[Candidate], kinds: list[str], marked: list[bool], un
     return SidePick(line, solid, clear, None)
 
 
-def lone_top_to_width(seen: dict[float, Candidate], picks: dict[float, SidePick], width: float | None,
-                      skirting: tuple[float, float, float, bool], tolerance: float) -> dict[float, Candidate]:
-    """The sides' junctions `seen` (consistent over frames), or where their width differs from the
-    tracked `width` by over `tolerance` of it, with a lone one (its pick has no skirting's top edge
-    beside it) taken for its skirting's top edge and placed back at its foot, h / (h - s) nearer, if
-    that brings the width within `tolerance` (of two, the nearer fit). Along shelving the foot goes
-    unseen and its top edge, taken for it, put the wall 13 cm out (furnished_library_stacks: the
-    width went from 2.96 to 3.06 m, and every later offset from one wall 5 cm off, four frames
-    before the skirting's height counted as measured). The line tracks follow the lines as seen:
-    the same edge is taken for its foot in one frame and not in the next."""
+def _top_edge(own: list[Candidate], foot: Candidate, window: tuple[float, float]) -> Candidate | None:
+    """The first of the side's lines `own` within the `window` of ratios outside `foot`: its skirting's top edge."""
+    return next((t for t in own if window[0] < t.position / foot.position < window[1]), None)
+
+
+def lone_top_to_foot(seen: dict[float, Candidate], picks: dict[float, SidePick], width: float | None,
+                     walls: dict[float, float | None], skirting: tuple[float, float, float, bool],
+                     tolerance: float) -> dict[float, Candidate]:
+    """The sides' junctions `seen` (consistent over frames), with a lone one (its pick has no
+    skirting's top edge beside it) taken for its skirting's top edge and placed back at its foot,
+    h / (h - s) nearer, where that fits better: if both sides are seen and their width differs from
+    the tracked `width` by over `tolerance` of it, where the foot brings it within `tolerance` (of
+    two, the nearer fit); else, on a side alone, where the foot lies nearer the side's tracked wall
+    (`walls`: relative to the camera, None if not placed). Along shelving the foot goes unseen and
+    its top edge, taken for it, put the wall 13 cm out (furnished_library_stacks); a pale foot on a
+    pale floor is not seen either (furnished_pale_gallery). The line tracks follow the lines as
+    seen: the same edge is taken for its foot in one frame and not in the next."""
     s, h = skirting[:2]
-    if width is None or len(seen) != 2 or abs(seen[1.0].position - seen[-1.0].position - width) <= tolerance * width:
-        return seen
-    fits = []
-    for side in (1.0, -1.0):
-        line = seen[side]
-        foot = line.position * (h - s) / h
-        misfit = abs(abs(foot - seen[-side].position) - width)
-        if picks[side].skirting_m is None and misfit <= tolerance * width:
-            fits.append((misfit, side, Candidate(foot, line.variance, line.lo, line.hi, line.support)))
-    if not fits:
-        return seen
-    _, side, foot = min(fits, key=lambda e: e[0])
-    return {**seen, side: foot}
+    feet = {side: Candidate(c.position * (h - s) / h, c.variance, c.lo, c.hi, c.support) for side, c in seen.items()
+            if picks[side].skirting_m is None}
+    if width is not None and len(seen) == 2:
+        if abs(seen[1.0].position - seen[-1.0].position - width) <= tolerance * width:
+            return seen
+        fits = [(abs(abs(foot.position - seen[-side].position) - width), side) for side, foot in feet.items()]
+        misfit, side = min(fits, default=(math.inf, 0.0))
+        return {**seen, side: feet[side]} if misfit <= tolerance * width else seen
+    return {**seen, **{side: foot for side, foot in feet.items() if walls[side] is not None and
+                       abs(foot.position - walls[side]) < abs(seen[side].position - walls[side])}}
 
 
 def skirting_px(s: float, h: float, distance: float, pixel: float) -> float:
