@@ -165,6 +165,22 @@ def test_a_far_end_wall_seen_as_its_blurred_skirting_top_is_placed_at_its_foot(d
     assert end.position == pytest.approx(distance, rel=0.005)
 
 
+@pytest.mark.parametrize("distance", [10.0, 12.0, 14.0])
+@pytest.mark.parametrize("joint_before", [None, 1.2])
+def test_a_far_end_wall_is_placed_by_its_thin_skirting_not_by_a_floor_joint_before_it(
+        distance: float, joint_before: float | None) -> None:
+    """Beyond ~6 m both edges of the end wall's skirting are seen, each pushed EDGE_PUSH_PX outside it
+    by the blur: the pair is placed by its mean depression. A floor joint 1.2 m before the wall,
+    nearest the corner, with the top edge made a pair too (its ratio within PAIR_RATIO) and put the
+    wall 3-6 % near; it is 6-12 % wider than a thin skirting's, and the top edge alone places the wall."""
+    h, s, pixel = 1.5, SKIRT_UP, math.radians(0.385)
+    push = EDGE_PUSH_PX * pixel
+    top = Candidate(h / math.tan(math.atan2(h - s, distance) - push), 0.01, -1.5, 1.5, 100)
+    near = distance - joint_before if joint_before else h / math.tan(math.atan2(h, distance) + push)
+    end = end_wall([Candidate(near, 0.01, -1.5, 1.5, 100), top], W / 2, -W / 2, None, 0.04, (s, h, pixel))
+    assert end.position == pytest.approx(distance, rel=0.01)
+
+
 def test_furniture_lines_are_not_taken_for_junctions() -> None:
     """A long bench edge on the floor near the left wall, in one frame only (floor texture beyond
     it: dropped as a marking; else unconfirmed by the tracker): the offset stays right."""

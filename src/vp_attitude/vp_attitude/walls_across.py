@@ -19,6 +19,20 @@ skirting's top edge, seen alone, lies this much above the skirting (two_corridor
 0.45-0.6 px from 8 to 18 m; stress_atrium's foot and top both about 0.5 px outside at 15 m)."""
 
 
+PAIR_TOLERANCE = 0.025
+"""A thin skirting's foot and top edge lie at most this share farther apart than `blurred_ratio`
+(eval_corridor.py's 15 scenes at 640x480: its pairs -2.2 to +2.3 %; a floor line 0.8-1.5 m before
+the wall with the top edge +3.2 to +7.8 %)."""
+
+
+def blurred_ratio(near: float, s: float, h: float, pixel: float) -> float:
+    """far / near of a skirting's foot seen at `near` and its top edge (height s; camera height h), both
+    placed on the floor, each pushed EDGE_PUSH_PX outside the band where it spans under RESOLVED_PX pixels."""
+    push = EDGE_PUSH_PX * pixel if skirting_px(s, h, near, pixel) < RESOLVED_PX else 0.0
+    foot = h / math.tan(math.atan2(h, near) - push)
+    return h / math.tan(math.atan2(h - s, foot) - push) / near
+
+
 def end_wall(cands: list[Candidate], left: float, right: float, side_end: float | None, tol: float,
               skirting: tuple[float, float, float]) -> Candidate | None:
     """The end wall's floor junction: of the across lines ahead spanning half the corridor, the
@@ -30,7 +44,9 @@ def end_wall(cands: list[Candidate], left: float, right: float, side_end: float 
     the skirting's middle, s / 2 up. Of several partners, the one nearest h / (h - s): a lane line
     round the turn 0.25 m inside the wall is another (furnished_narrow_service). Where the skirting
     spans fewer than RESOLVED_PX pixels the two merge into its top edge, seen EDGE_PUSH_PX above
-    the skirting, placed back at its foot. A
+    the skirting, placed back at its foot; a pair that thin over PAIR_TOLERANCE wider than its
+    blurred ratio is a floor line before the wall (a tile joint 1 m before it) and the top edge,
+    which alone is placed (two_corridors' second corridor at 12-14 m: 4 % near). A
     line alone that far beyond the side junctions' end is a top edge whose foot was not resolved:
     the corner is the end wall."""
     half = 0.5 * (left - right)
@@ -44,8 +60,11 @@ def end_wall(cands: list[Candidate], left: float, right: float, side_end: float 
     pair = [(abs(r - h / (h - s)), c) for r, c in ratios if PAIR_RATIO[0] < r < PAIR_RATIO[1]]
     if pair:
         near, far = sorted((best.position, min(pair, key=lambda e: e[0])[1].position))
-        middle = 0.5 * (math.atan2(h, near) + math.atan2(h, far))
-        return Candidate((h - 0.5 * s) / math.tan(middle), best.variance, best.lo, best.hi, best.support)
+        thin = skirting_px(s, h, near, pixel) < RESOLVED_PX
+        if not thin or far / near <= blurred_ratio(near, s, h, pixel) * (1.0 + PAIR_TOLERANCE):
+            middle = 0.5 * (math.atan2(h, near) + math.atan2(h, far))
+            return Candidate((h - 0.5 * s) / math.tan(middle), best.variance, best.lo, best.hi, best.support)
+        best = next(c for c in wide if c.position == far)
     if skirting_px(s, h, best.position, pixel) < RESOLVED_PX:
         top = math.atan2(h, best.position) + EDGE_PUSH_PX * pixel
         return Candidate((h - s) / math.tan(top), best.variance, best.lo, best.hi, best.support)
