@@ -2,15 +2,20 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
-from vp_attitude.junctions import Candidate, FloorTexture, SidePick, lone_top_to_foot, side_junction
+from vp_attitude.corridor_track import CorridorParams
+from vp_attitude.junctions import Candidate, FloorTexture, SidePick, lone_top_to_foot, side_junction, side_lines
 
 H, S = 1.4, 0.1                 # the camera's height, the skirting's
 RATIO = H / (H - S)             # a skirting's top edge lies this many times its foot's distance out
 PIXEL = math.radians(0.385)
+CONFIG = Path(__file__).resolve().parents[1] / "config" / "corridor.yaml"
+PARAMS = CorridorParams(**yaml.safe_load(CONFIG.read_text())["vp_attitude_node"]["ros__parameters"]["corridor"])
 NO_TEXTURE = FloorTexture(*(np.empty((0, 3)) if k == 2 else np.empty(0) for k in range(5)))
 
 
@@ -65,3 +70,12 @@ def test_a_lone_line_at_its_tracked_wall_stays_and_so_does_a_foot_with_its_top()
                               ({1.0: line(foot * RATIO)}, sides(line(foot * RATIO), S), walls),
                               ({1.0: line(foot * RATIO)}, sides(line(foot * RATIO)), {1.0: None, -1.0: None})):
         assert lone_top_to_foot(seen, picks, width, wall, (S, H, PIXEL, True), 0.03) == seen
+
+
+def test_after_the_turn_a_line_ending_before_the_corner_is_no_side_line() -> None:
+    """Just after a turn the inner wall begins at the corner, 0.65 m ahead: a tile joint 9 cm inside
+    its line, on the crossing corridor's floor from 1.5 m behind to 0.1 m behind, is no wall's line;
+    in the first corridor (no corner) it is one, the innermost."""
+    joint, wall = Candidate(-1.2, 1e-5, -1.5, -0.1, 80), Candidate(-1.29, 1e-5, 0.7, 6.0, 200)
+    assert [c.position for c in side_lines([joint, wall], -1.0, PARAMS, 0.65)] == [-1.29]
+    assert [c.position for c in side_lines([joint, wall], -1.0, PARAMS)] == [-1.2, -1.29]

@@ -120,7 +120,7 @@ def corridor_pose(lines: FrameLines, p_odom_cam: np.ndarray, R_odom_cam: np.ndar
     x_corner = tracker.turned_at() + 0.5 * (tracker.width or DEFAULT_SPAN_M)
     picks, options = {}, {}
     for s in (1.0, -1.0):
-        own = junctions.side_lines(floor_sides, s, p)
+        own = junctions.side_lines(floor_sides, s, p, x_corner)
         verdicts = [junctions.verdict(c, texture, n_C, min_texture, lines.pixel_rad, x_corner) for c in own]
         evidence = tracker.markings.observe(s, [c.position for c in own], verdicts)
         marked = [e > tracker.marking_llr(s, c.position) for c, e in zip(own, evidence)]

@@ -201,10 +201,13 @@ def physical_lines(cands: list[Candidate], tol: float) -> list[Candidate]:
     return out
 
 
-def side_lines(cands: list[Candidate], side: float, p: CorridorParams) -> list[Candidate]:
-    """The physical long lines of one side coming near the camera, innermost first."""
-    return physical_lines([c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m and c.hi >= -p.near_m],
-                          0.5 * p.side_gate_m)
+def side_lines(cands: list[Candidate], side: float, p: CorridorParams, x_corner: float = -math.inf) -> list[Candidate]:
+    """The physical long lines of one side coming near the camera, innermost first; after the turn, only
+    those running on past the corner into this corridor (`x_corner`): the inner wall begins there, and a
+    line ending before it lies on the crossing corridor's floor (stress_furniture: a tile joint 9 cm
+    inside the wall's line, picked for the wall in the first two frames after the turn)."""
+    return physical_lines([c for c in cands if c.position * side > 0.0 and c.lo <= p.near_m and c.hi >= -p.near_m
+                           and c.hi >= x_corner], 0.5 * p.side_gate_m)
 
 
 @dataclass(frozen=True)
