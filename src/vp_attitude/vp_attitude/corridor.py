@@ -247,10 +247,10 @@ width (a border band or a lane line inside one wall, with the carried width, pas
 
 def _paired_to_width(picks: dict, options: dict, width: float | None) -> dict:
     """The sides' picks, or where the two picks' width differs from the tracked `width` by over
-    WIDTH_TOLERANCE, the pair of lines with a skirting's top edge beside them and not called
+    REPAIR_TOLERANCE, the pair of lines with a skirting's top edge beside them and not called
     markings (`options`: per side, (line, solid, unmarked)) whose width is nearest it, within
-    REPAIR_TOLERANCE: the width is one number per corridor, and of the competing pairs of walls'
-    lines the one of that width is the walls."""
+    REPAIR_TOLERANCE and nearer than the picks': the width is one number per corridor, and of the
+    competing pairs of walls' lines the one of that width is the walls (furnished_pale_gallery)."""
     left, right = picks[1.0].line, picks[-1.0].line
     if width is None or left is None or right is None:
         return picks

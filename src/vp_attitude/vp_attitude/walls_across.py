@@ -59,12 +59,12 @@ def end_wall(cands: list[Candidate], left: float, right: float, side_end: float 
     ratios = [(max(c.position, best.position) / min(c.position, best.position), c) for c in wide if c is not best]
     pair = [(abs(r - h / (h - s)), c) for r, c in ratios if PAIR_RATIO[0] < r < PAIR_RATIO[1]]
     if pair:
-        near, far = sorted((best.position, min(pair, key=lambda e: e[0])[1].position))
-        thin = skirting_px(s, h, near, pixel) < RESOLVED_PX
-        if not thin or far / near <= blurred_ratio(near, s, h, pixel) * (1.0 + PAIR_TOLERANCE):
-            middle = 0.5 * (math.atan2(h, near) + math.atan2(h, far))
+        near, far = sorted((best, min(pair, key=lambda e: e[0])[1]), key=lambda c: c.position)
+        a, b = near.position, far.position
+        if skirting_px(s, h, a, pixel) >= RESOLVED_PX or b / a <= blurred_ratio(a, s, h, pixel) * (1 + PAIR_TOLERANCE):
+            middle = 0.5 * (math.atan2(h, a) + math.atan2(h, b))
             return Candidate((h - 0.5 * s) / math.tan(middle), best.variance, best.lo, best.hi, best.support)
-        best = next(c for c in wide if c.position == far)
+        best = far
     if skirting_px(s, h, best.position, pixel) < RESOLVED_PX:
         top = math.atan2(h, best.position) + EDGE_PUSH_PX * pixel
         return Candidate((h - s) / math.tan(top), best.variance, best.lo, best.hi, best.support)
