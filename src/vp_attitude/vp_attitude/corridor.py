@@ -249,17 +249,16 @@ def _paired_to_width(picks: dict, options: dict, width: float | None) -> dict:
     """The sides' picks, or where the two picks' width differs from the tracked `width` by over
     REPAIR_TOLERANCE, the pair of lines with a skirting's top edge beside them and not called
     markings (`options`: per side, (line, solid, unmarked)) whose width is nearest it, within
-    REPAIR_TOLERANCE and nearer than the picks': the width is one number per corridor, and of the
-    competing pairs of walls' lines the one of that width is the walls (furnished_pale_gallery)."""
+    REPAIR_TOLERANCE: the width is one number per corridor, and of the competing pairs of walls'
+    lines the one of that width is the walls (furnished_pale_gallery)."""
     left, right = picks[1.0].line, picks[-1.0].line
     if width is None or left is None or right is None:
         return picks
-    misfit = abs(left.position - right.position - width)
-    if misfit <= REPAIR_TOLERANCE * width:
+    if abs(left.position - right.position - width) <= REPAIR_TOLERANCE * width:
         return picks
     pairs = [(abs(a[0].position - b[0].position - width), a, b) for a in options[1.0] for b in options[-1.0]]
     best = min(pairs, key=lambda e: e[0], default=None)
-    if best is None or best[0] > REPAIR_TOLERANCE * width or best[0] >= misfit:
+    if best is None or best[0] > REPAIR_TOLERANCE * width:
         return picks
     return {s: junctions.SidePick(line, solid, clear, None) for s, (line, solid, clear) in zip((1.0, -1.0), best[1:])}
 

@@ -244,8 +244,8 @@ def side_junction(own: list[Candidate], kinds: list[str], marked: list[bool], un
     for c, _, clear in kept if measured else ():
         top = _top_edge(own, c, window)
         outer = next(((t, u) for t, _, u in kept if top is not None and t is top), None)
-        if outer is not None and _top_edge(own, top, window) is not None:
-            (c, clear), top = outer, _top_edge(own, top, window)
+        if outer is not None and (above := _top_edge(own, top, window)) is not None:
+            (c, clear), top = outer, above
         if top is not None:
             return SidePick(c, True, clear, h * (1.0 - c.position / top.position))
     if not kept:
