@@ -13,7 +13,8 @@ error-state Kalman filter" (2017), §5-7 (global error), and PX4's EKF2:
   squared Mahalanobis distance, the covariance (I - K H) P (symmetrised), injection into the nominal state and the
   reset of the attitude error;
 - ``add_landmark``: state augmentation with a landmark's value and its covariance with
-  everything else, from the first measurement of it.
+  everything else, from the first measurement of it; ``remove_landmark``: its marginalisation
+  (its row and column of P dropped), for a landmark placed again from new measurements.
 
 The measurement models (flow, rangefinder, the vision's attitude and corridor pose) are in
 fusion.py; this module knows only states, Jacobians and covariances.
@@ -232,6 +233,14 @@ class ErrorStateFilter:
         self.P = P
         self.names.append(name)
         self.x.landmarks.append(float(value))
+
+    def remove_landmark(self, name: str) -> None:
+        """Marginalise a landmark out: its entries of the state and of P go, the rest is kept."""
+        i = N_CORE + self.names.index(name)
+        keep = np.r_[0:i, i + 1:self.n]
+        self.P = self.P[np.ix_(keep, keep)]
+        del self.names[i - N_CORE]
+        del self.x.landmarks[i - N_CORE]
 
     def snapshot(self) -> tuple[Nominal, np.ndarray, list[str]]:
         return self.x.copy(), self.P.copy(), list(self.names)

@@ -24,8 +24,13 @@ Measurement models (state and Jacobians: eskf.py):
   when first seen; an end wall only once two sightings in a row agree on it (within the 1-dof
   gate): the vision picks an end wall from one frame, and a lone line across the corridor far
   ahead, taken into the map, gated out the real end wall after it and stopped 3-4 of 10
-  flights 11-16 m early (a centre line is settled over frames by the vision itself). Corridors
-  are told apart by the direction they run in. The corridor's height is not fused: it is
+  flights 11-16 m early (a centre line is settled over frames by the vision itself). An end
+  wall in the map is placed again (marginalised out, added from the last sighting) once
+  ``end_wall_reset_sightings`` sightings in a row are rejected by the gate and agree with each
+  other: at 4 Hz the vision picks such a line in two frames in a row, which the confirmation
+  cannot tell from a wall, and the real end wall seen after it stays gated out (as EKF2 resets
+  a state whose innovations fail their test for too long). Corridors are told apart by the
+  direction they run in. The corridor's height is not fused: it is
   /odom's own height (the vision's metric cue), not a measurement.
 """
 from __future__ import annotations
@@ -88,8 +93,9 @@ class NavigationFilter:
         self.history: list[tuple[int, object, PeriodSample | None]] = [(t0_ns, eskf.snapshot(), None)]
         kinds = (ATTITUDE, LATERAL, END_WALL, FLOW, RANGE)
         self.counters = {f"{k}_{a}": 0 for k in kinds for a in ("accepted", "rejected")}
-        self.counters.update(vision_too_old=0, landmarks=0, end_wall_unconfirmed=0)
+        self.counters.update(vision_too_old=0, landmarks=0, end_wall_unconfirmed=0, end_wall_resets=0)
         self._sighting: dict[str, tuple[float, float]] = {}  # an end wall's last unconfirmed sighting (value, var)
+        self._disputes: dict[str, list[tuple[float, float]]] = {}  # a mapped end wall's rejected sightings in a row
         self.vision_log: list[tuple[int, str, bool]] = []  # (stamp, kind, accepted) of every vision update
 
     # --- the two calls ---------------------------------------------------------------------------
@@ -196,8 +202,10 @@ class NavigationFilter:
         """Fuse z = a.c + sign l (c the camera's centre, l the landmark, or 0 without one); a
         landmark not in the map yet is added from z instead. True if fused or added."""
         h, H, J = self._line(a, landmark, sign)
-        if landmark and self.f.index(landmark) is None:
-            value, value_var = (z - h) * sign, var + J @ self.f.P[:N_CORE, :N_CORE] @ J
+        i = self.f.index(landmark) if landmark else None
+        value = (z - h) * sign + (self.f.x.landmarks[i - N_CORE] if i is not None else 0.0)
+        value_var = var + J @ self.f.P[:N_CORE, :N_CORE] @ J  # the landmark this sighting alone places
+        if landmark and i is None:
             if kind == END_WALL and not self._confirmed(landmark, value, value_var):
                 self.counters["end_wall_unconfirmed"] += 1
                 return False
@@ -206,17 +214,38 @@ class NavigationFilter:
             return True
         ok = self.f.update([z - h], H, np.array([[var]]))[0].accepted
         self._count(kind, ok)
+        if kind == END_WALL and self._disputed(landmark, ok, value, value_var):
+            self.f.remove_landmark(landmark)
+            self.f.add_landmark(landmark, value, -sign * J, var)
+            self.counters["end_wall_resets"] += 1
         return ok
 
+    def _agrees(self, last: tuple[float, float] | None, value: float, var: float) -> bool:
+        """Whether two sightings of a landmark agree: the squared difference of their values
+        within the 1-dof gate of their summed variances."""
+        return last is not None and (value - last[0]) ** 2 <= self.f.gate_chi2[1] * (var + last[1])
+
     def _confirmed(self, landmark: str, value: float, var: float) -> bool:
-        """Whether this sighting of a landmark not yet in the map agrees with the one before it
-        (the squared difference within the 1-dof gate of their summed variances); else it is kept
-        as the one the next must agree with."""
-        last = self._sighting.get(landmark)
-        if last is not None and (value - last[0]) ** 2 <= self.f.gate_chi2[1] * (var + last[1]):
+        """Whether this sighting of a landmark not yet in the map agrees with the one before it;
+        else it is kept as the one the next must agree with."""
+        if self._agrees(self._sighting.get(landmark), value, var):
             return True
         self._sighting[landmark] = (value, var)
         return False
+
+    def _disputed(self, landmark: str, accepted: bool, value: float, var: float) -> bool:
+        """Whether this sighting of a mapped end wall, rejected, is the last of
+        ``end_wall_reset_sightings`` rejected in a row that each agree with the one before."""
+        run = self._disputes.pop(landmark, [])
+        if accepted:
+            return False
+        if run and not self._agrees(run[-1], value, var):
+            run = []
+        run.append((value, var))
+        if len(run) < self.settings.end_wall_reset_sightings:
+            self._disputes[landmark] = run
+            return False
+        return True
 
     def _line(self, a: np.ndarray, landmark: str | None, sign: float) -> tuple[float, np.ndarray, np.ndarray]:
         """h = a.c + sign l at the nominal state, its Jacobian H (1 x n; without the landmark's entry

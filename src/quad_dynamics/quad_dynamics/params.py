@@ -161,6 +161,7 @@ class FusionSettings:
     vision_corridor_scale: float
     vision_end_wall_scale: float
     gate_chi2: list[float]
+    end_wall_reset_sightings: int
     history_s: float
 
 

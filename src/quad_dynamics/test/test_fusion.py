@@ -252,3 +252,38 @@ def test_a_lone_end_wall_sighting_stays_out_of_the_map_and_the_real_one_enters_i
     assert walls[:2] == [None, None]
     assert abs(walls[2] - (REST[0] + 30.05)) < 0.05 and abs(walls[3] - (REST[0] + 30.0)) < 0.2
     assert nav.filter.counters["end_wall_unconfirmed"] == 2 and nav.filter.counters["end_wall_accepted"] == 1
+
+
+def end_walls_seen(nav: FusedNavigation, ends: list[float], sigma: float = 0.3) -> list[float | None]:
+    """The map's first-corridor end wall after each sighting (one a second, at rest) at these distances."""
+    walls = []
+    for end in ends:
+        for _ in range(1000):
+            nav.estimate(REST, None)
+        nav.vision(VisionCorridor(nav.filter.t_ns, REFERENCE_CORRIDOR, (1.0, 0.0), math.nan, -1.0, end, sigma**2))
+        nav.fuse_due_vision()
+        walls.append(nav.filter.landmarks().get(f"end:{REFERENCE_CORRIDOR}"))
+    return walls
+
+
+def test_an_end_wall_gated_out_in_agreeing_sightings_is_placed_again():
+    """A line across the corridor 13 m ahead confirmed by two sightings, then the real end wall at 30 m:
+    its first two sightings are rejected and the map keeps 13 m; at the third (the setting), the
+    map's end wall is placed again from it, and the next sighting is fused."""
+    nav = at_rest(seed=6)
+    walls = end_walls_seen(nav, [13.0, 13.05, 30.0, 30.1, 29.95, 30.0])
+    assert walls[0] is None and all(abs(w - (REST[0] + 13.05)) < 0.1 for w in walls[1:4])
+    assert abs(walls[4] - (REST[0] + 29.95)) < 0.05 and abs(walls[5] - (REST[0] + 30.0)) < 0.2
+    c = nav.filter.counters
+    assert (c["end_wall_rejected"], c["end_wall_resets"], c["end_wall_accepted"]) == (3, 1, 1)
+    assert nav.filter.f.n == 20  # the core and one landmark: the first one marginalised out
+
+
+def test_rejected_end_wall_sightings_that_disagree_leave_the_map_alone():
+    """Rejected sightings far from the mapped end wall but not agreeing with each other (20, 30, 25,
+    35 m) never place it again, nor does one interrupted by an accepted sighting."""
+    nav = at_rest(seed=6)
+    walls = end_walls_seen(nav, [13.0, 13.05, 20.0, 30.0, 25.0, 35.0, 30.0, 30.0, 13.0, 30.0])
+    assert all(abs(w - (REST[0] + 13.0)) < 0.1 for w in walls[1:])
+    c = nav.filter.counters
+    assert (c["end_wall_rejected"], c["end_wall_resets"], c["end_wall_accepted"]) == (7, 0, 1)
