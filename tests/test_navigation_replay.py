@@ -16,11 +16,11 @@ FIXTURE = FIXTURES / "test_turn_fused_320x240"
 
 def test_the_replay_reproduces_the_recorded_odom_bit_for_bit(capsys):
     log = read_navigation(FIXTURE)
-    assert len(log.samples) == 1700 and len(log.odom) == 1701  # 17 s at 100 Hz, and t = 0
+    assert len(log.samples) == 1650 and len(log.odom) == 1651  # 16.5 s at 100 Hz, and t = 0
     odom = replay(log, *flight_settings(log), load_vehicle().g).odom
     assert all(odom[t].same(log.odom[t]) for t in log.odom)
     assert main([str(FIXTURE)]) == 0
-    assert "1701 /odom messages replayed, 0 differ" in capsys.readouterr().out
+    assert "1651 /odom messages replayed, 0 differ" in capsys.readouterr().out
 
 
 def test_a_changed_setting_changes_the_odom_and_is_scored(tmp_path):
@@ -33,18 +33,19 @@ def test_a_changed_setting_changes_the_odom_and_is_scored(tmp_path):
 
 def test_a_vision_outage_replayed_grows_the_covariance_and_recovers(tmp_path):
     """No vision in 1.5-5 s of the first corridor: the yaw and y sigmas grow, the first frame
-    after the gap is fused, and 5 s after it the errors are back under 0.2 deg and 3 cm (the
-    fixture is too short for the 2x-of-before rule: test_fusion.py has it, on a 10 s gap)."""
+    after the gap is fused, and 5-10 s after it the errors are back within 1.5 times those of the
+    flight itself in the same seconds (after the turn: the world's lateral error there carries the
+    first corridor's along-track error; the fixture is too short for the 2x-of-before rule:
+    test_fusion.py has it, on a 10 s gap)."""
     assert main([str(FIXTURE), "--drop-vision", "1.5:5", "--json", str(tmp_path / "o.json")]) == 0
     r = json.loads((tmp_path / "o.json").read_text())[0]
     assert r["sigma_yaw_deg_start_end"][1] > 1.5 * r["sigma_yaw_deg_start_end"][0]
     assert r["sigma_y_m_start_end"][1] > 1.5 * r["sigma_y_m_start_end"][0]
     assert r["first_after_s"] == 5.0 and "attitude" in r["first_after_accepted"]
-    assert r["yaw_5s_after_deg"] < 0.2 and r["lateral_5s_after_m"] < 0.03
-    assert r["yaw_rms_5_10s_after_deg"] < 0.2 and r["lateral_rms_5_10s_after_m"] < 0.03
-    # the same window without the outage (after the turn: the world lateral error carries the first
-    # corridor's along-track error)
+    assert r["yaw_5s_after_deg"] < 0.2 and r["lateral_5s_after_m"] < 0.1
     assert 0.0 < r["yaw_rms_5_10s_without_deg"] < 0.2 and 0.0 < r["lateral_rms_5_10s_without_m"] < 0.1
+    assert r["yaw_rms_5_10s_after_deg"] < 1.5 * r["yaw_rms_5_10s_without_deg"]
+    assert r["lateral_rms_5_10s_after_m"] < 1.5 * r["lateral_rms_5_10s_without_m"]
 
 
 def test_the_recorded_errors_are_the_fused_filters(tmp_path):

@@ -30,6 +30,7 @@ P_, V_, TH, BG, BA, FK, FB = (slice(0, 3), slice(3, 6), slice(6, 9), slice(9, 12
                               slice(15, 17), slice(17, 19))
 N_CORE = 19
 _CORE_DIAGONAL = (np.arange(N_CORE), np.arange(N_CORE))
+_I3 = np.eye(3)
 GRAVITY = 9.81
 
 
@@ -39,12 +40,20 @@ def skew(w) -> np.ndarray:
 
 
 def exp_so3(w) -> np.ndarray:
-    """Rodrigues: the rotation matrix of the rotation vector w."""
-    a = math.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
-    K = skew(w)
+    """Rodrigues: the rotation matrix of the rotation vector w, I + s K + c K^2 (K = [w]x), in
+    floats (it runs twice a filter period)."""
+    x, y, z = float(w[0]), float(w[1]), float(w[2])
+    xx, yy, zz = x * x, y * y, z * z
+    a2 = xx + yy + zz
+    a = math.sqrt(a2)
     if a < 1e-9:
-        return np.eye(3) + K
-    return np.eye(3) + (math.sin(a) / a) * K + ((1.0 - math.cos(a)) / (a * a)) * (K @ K)
+        s, c = 1.0, 0.0
+    else:
+        s, c = math.sin(a) / a, (1.0 - math.cos(a)) / a2
+    xy, xz, yz = c * x * y, c * x * z, c * y * z
+    return np.array([[1.0 - c * (yy + zz), xy - s * z, xz + s * y],
+                     [xy + s * z, 1.0 - c * (xx + zz), yz - s * x],
+                     [xz - s * y, yz + s * x, 1.0 - c * (xx + yy)]])
 
 
 def log_so3(R: np.ndarray) -> np.ndarray:
@@ -119,6 +128,7 @@ class ErrorStateFilter:
         self.x = nominal
         self.P = np.diag(np.asarray(sigma0, dtype=float) ** 2)
         self.noise, self.gate_chi2, self.g = noise, gate_chi2, g
+        self._gravity = np.array([0.0, 0.0, g])
         self.names: list[str] = []  # the landmarks, in the order of their error entries
         self._q_dt, self._q = None, np.zeros(N_CORE)
 
@@ -136,17 +146,16 @@ class ErrorStateFilter:
         w = np.asarray(gyro, dtype=float) - x.bg
         f = np.asarray(accel, dtype=float) - x.ba
         R = x.R
-        a = R @ f
-        a[2] -= self.g
+        Rf = R @ f
+        a = Rf - self._gravity
         x.p = x.p + x.v * dt + 0.5 * a * dt * dt
         x.v = x.v + a * dt
         x.R = R @ exp_so3(w * dt)
         # F = I + A dt, A non-zero in the rows of dp, dv and dtheta only: F P F^T by those rows
         A = np.zeros((9, self.n))
-        A[0:3, V_] = np.eye(3) * dt
-        A[3:6, TH] = -skew(R @ f) * dt
-        A[3:6, BA] = -R * dt
-        A[6:9, BG] = -R * dt
+        A[0, 3] = A[1, 4] = A[2, 5] = dt
+        A[3:6, TH] = skew(Rf * -dt)
+        A[3:6, BA] = A[6:9, BG] = R * -dt
         FP = self.P.copy()
         FP[0:9] += A @ self.P
         FP[:, 0:9] += FP @ A.T
@@ -214,7 +223,7 @@ class ErrorStateFilter:
         x.fb += dx[FB]
         for i in range(len(x.landmarks)):
             x.landmarks[i] += float(dx[N_CORE + i])
-        G = np.eye(3) - skew(0.5 * dx[TH])
+        G = _I3 - skew(0.5 * dx[TH])
         P = self.P
         P[TH, :] = G @ P[TH, :]
         P[:, TH] = P[:, TH] @ G.T

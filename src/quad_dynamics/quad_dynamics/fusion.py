@@ -47,6 +47,7 @@ from .navigation import rotation_of
 from .params import FusionSettings, InertialSensors
 
 REFERENCE_CORRIDOR = "corridor_+x"
+_POSE_ROWS, _POSE_COLUMNS = np.ix_(np.r_[0:3, 6:9], np.r_[0:3, 6:9])  # /odom's x y z and attitude in P
 ATTITUDE, LATERAL, END_WALL, FLOW, RANGE = "attitude", "lateral", "end_wall", "flow", "range"
 
 
@@ -86,6 +87,7 @@ class NavigationFilter:
         self.pending: list[tuple[int, int, VisionAttitude | VisionCorridor]] = []
         flow_var, range_var = spec.flow_noise_density**2 / self.dt, spec.range_noise_density**2 / self.dt
         self._sensor_noise = np.diag([flow_var, flow_var, range_var])
+        self._rate_noise = np.eye(3) * spec.gyro_noise_density**2 / self.dt
         tilt, yaw = math.sqrt(settings.vision_tilt_scale), math.sqrt(settings.vision_attitude_scale)
         self._attitude_scale = np.outer([tilt, tilt, yaw], [tilt, tilt, yaw])
         keep = max(1, math.ceil(max(settings.history_s * 1e9, latency_ns) / period_ns)) + 1
@@ -298,11 +300,10 @@ class NavigationFilter:
     def covariances(self) -> tuple[np.ndarray, np.ndarray]:
         """(pose, twist) covariances of ``odometry``."""
         R, P = self.f.x.R, self.f.P
-        idx = np.r_[0:3, 6:9]
-        pose = P[np.ix_(idx, idx)]
+        pose = P[_POSE_ROWS, _POSE_COLUMNS]
         twist = np.zeros((6, 6))
         twist[:3, :3] = R.T @ P[V_, V_] @ R
-        twist[3:, 3:] = P[BG, BG] + np.eye(3) * self.spec.gyro_noise_density**2 / self.dt
+        twist[3:, 3:] = P[BG, BG] + self._rate_noise
         return pose, twist
 
     def state(self) -> list[float]:
