@@ -75,7 +75,7 @@ class FusedNavigation:
                                        options.t_cam)
         self.samples: list[PeriodSample] = []  # the periods since the node last took them
         self.setpoint_shift = (0.0, 0.0)  # how far the anchored setpoint's corridor moved (x, y, world), m
-        self._anchor: tuple[tuple[str, str], tuple[float, float], list[float]] | None = None  # names, direction, values
+        self._anchor: tuple[tuple[str, str], tuple[float, float], list[float], list[int]] | None = None
         self._i = 0
         self._reset()
 
@@ -83,8 +83,11 @@ class FusedNavigation:
         """Tie the setpoint given now to the map as it stands: to the centre line and the end wall of
         ``corridor`` (its direction in the world), those of them the map holds."""
         names = (f"centre:{corridor}", f"end:{corridor}")
-        self._anchor = (names, direction, self._landmarks(names))
+        self._anchor = (names, direction, self._landmarks(names), self._placements(names))
         self.setpoint_shift = (0.0, 0.0)
+
+    def _placements(self, names: tuple[str, str]) -> list[int]:
+        return [self.filter.placed.get(name, 0) for name in names]
 
     def _landmarks(self, names: tuple[str, str]) -> list[float]:
         """The map's values of these landmarks (NaN for one it lacks)."""
@@ -93,11 +96,14 @@ class FusedNavigation:
 
     def _shift_setpoint(self) -> None:
         """The anchored setpoint's shift: the centre line's move along the corridor's left normal, the
-        end wall's along its direction (a landmark the map lacked at the anchor moves nothing)."""
+        end wall's along its direction (a landmark the map lacked at the anchor, or has placed again
+        since, from other sightings, moves nothing)."""
         if self._anchor is None:
             return
-        names, (dx, dy), before = self._anchor
-        across, along = (b - a if math.isfinite(a) else 0.0 for a, b in zip(before, self._landmarks(names)))
+        names, (dx, dy), before, placed = self._anchor
+        same = [a == b for a, b in zip(placed, self._placements(names))]
+        across, along = (b - a if math.isfinite(a) and k else 0.0
+                         for a, b, k in zip(before, self._landmarks(names), same))
         self.setpoint_shift = (-dy * across + dx * along, dx * across + dy * along)
 
     def vision(self, m: VisionAttitude | VisionCorridor) -> None:

@@ -98,6 +98,7 @@ class NavigationFilter:
         self.counters.update(vision_too_old=0, landmarks=0, end_wall_unconfirmed=0, end_wall_resets=0)
         self._sighting: dict[str, tuple[float, float]] = {}  # an end wall's last unconfirmed sighting (value, var)
         self._disputes: dict[str, list[tuple[float, float]]] = {}  # a mapped end wall's rejected sightings in a row
+        self.placed: dict[str, int] = {}  # how many times each landmark was placed (added, or again)
         self.vision_log: list[tuple[int, str, bool]] = []  # (stamp, kind, accepted) of every vision update
 
     # --- the two calls ---------------------------------------------------------------------------
@@ -211,16 +212,20 @@ class NavigationFilter:
             if kind == END_WALL and not self._confirmed(landmark, value, value_var):
                 self.counters["end_wall_unconfirmed"] += 1
                 return False
-            self.f.add_landmark(landmark, value, -sign * J, var)
+            self._place(landmark, value, -sign * J, var)
             self.counters["landmarks"] += 1
             return True
         ok = self.f.update([z - h], H, np.array([[var]]))[0].accepted
         self._count(kind, ok)
         if kind == END_WALL and self._disputed(landmark, ok, value, value_var):
             self.f.remove_landmark(landmark)
-            self.f.add_landmark(landmark, value, -sign * J, var)
+            self._place(landmark, value, -sign * J, var)
             self.counters["end_wall_resets"] += 1
         return ok
+
+    def _place(self, landmark: str, value: float, J_core: np.ndarray, var: float) -> None:
+        self.f.add_landmark(landmark, value, J_core, var)
+        self.placed[landmark] = self.placed.get(landmark, 0) + 1
 
     def _agrees(self, last: tuple[float, float] | None, value: float, var: float) -> bool:
         """Whether two sightings of a landmark agree: the squared difference of their values

@@ -287,3 +287,25 @@ def test_rejected_end_wall_sightings_that_disagree_leave_the_map_alone():
     assert all(abs(w - (REST[0] + 13.0)) < 0.1 for w in walls[1:])
     c = nav.filter.counters
     assert (c["end_wall_rejected"], c["end_wall_resets"], c["end_wall_accepted"]) == (7, 0, 1)
+
+
+def test_a_setpoint_anchored_to_an_end_wall_placed_again_stays_put():
+    """The second corridor's end wall, mapped at 6 m, is placed again at 16 m by three agreeing
+    sightings the gate rejects: a setpoint anchored to it before does not follow the 10 m jump."""
+    sim = QuadrotorSim(V, load_gains("improved"), start=tuple(REST[:4]), dt_s=DT, profile=MEMS,
+                       filter_gains=load_filter(), fusion=options(), seed=5)
+    second, direction = "corridor_+y", (0.0, 1.0)
+    nav = sim.navigation
+    for end in (6.0, 6.0):
+        sim.step(1000)
+        nav.vision(VisionCorridor(sim.t_ns, second, direction, 0.02, 0.01**2, end, 0.05**2))
+        nav.fuse_due_vision()
+    sim.set_setpoint(1.1, 0.5, 1.5, math.pi / 2, (second, direction))
+    for end in (16.0, 16.05, 16.0):
+        sim.step(1000)
+        nav.vision(VisionCorridor(sim.t_ns, second, direction, math.nan, -1.0, end, 0.05**2))
+        sim.step(10)
+    wall = nav.filter.landmarks()[f"end:{second}"]
+    assert nav.filter.counters["end_wall_resets"] == 1 and wall > 15.0
+    x, y, _, _ = sim.target()
+    assert abs(x - 1.1) < 0.05 and abs(y - 0.5) < 0.05
