@@ -21,17 +21,14 @@ Measurement models (state and Jacobians: eskf.py):
   camera's centre c = p + R t_cam: the lateral offset n.c - l_n and the end-wall distance
   l_e - d.c. The first corridor's centre line is the world's x axis (l_n = 0 by definition of
   ``world``); every other centre line, and every end wall, is a landmark of the map, added
-  when first seen; an end wall only once two sightings in a row agree on it (within the 1-dof
-  gate): the vision picks an end wall from one frame, and a lone line across the corridor far
-  ahead, taken into the map, gated out the real end wall after it and stopped 3-4 of 10
-  flights 11-16 m early (a centre line is settled over frames by the vision itself). An end
-  wall in the map is placed again (marginalised out, added from the last sighting) once
-  ``end_wall_reset_sightings`` sightings in a row are rejected by the gate and agree with each
-  other: at 4 Hz the vision picks such a line in two frames in a row, which the confirmation
-  cannot tell from a wall, and the real end wall seen after it stays gated out (as EKF2 resets
-  a state whose innovations fail their test for too long). Corridors are told apart by the
-  direction they run in. The corridor's height is not fused: it is
-  /odom's own height (the vision's metric cue), not a measurement.
+  when first seen; an end wall only once two sightings in a row agree on it, and placed again
+  (marginalised out, added from the last sighting) once ``end_wall_reset_sightings`` in a row
+  are rejected by the gate and agree with each other (sightings.py): a lone line across the
+  corridor far ahead, taken into the map, gated out the real end wall after it and stopped
+  3-4 of 10 flights 11-16 m early; at 4 Hz such a line is picked in two frames in a row (EKF2
+  resets a state whose innovations fail their test for too long). A centre line is settled over
+  frames by the vision itself. Corridors are told apart by the direction they run in. The
+  corridor's height is not fused: it is /odom's own height (the vision's metric cue).
 """
 from __future__ import annotations
 
@@ -45,6 +42,7 @@ from .imu import PeriodSample
 from .measurements import VisionAttitude, VisionCorridor
 from .navigation import rotation_of
 from .params import FusionSettings, InertialSensors
+from .sightings import EndWallSightings
 
 REFERENCE_CORRIDOR = "corridor_+x"
 _POSE_ROWS, _POSE_COLUMNS = np.ix_(np.r_[0:3, 6:9], np.r_[0:3, 6:9])  # /odom's x y z and attitude in P
@@ -96,8 +94,7 @@ class NavigationFilter:
         kinds = (ATTITUDE, LATERAL, END_WALL, FLOW, RANGE)
         self.counters = {f"{k}_{a}": 0 for k in kinds for a in ("accepted", "rejected")}
         self.counters.update(vision_too_old=0, landmarks=0, end_wall_unconfirmed=0, end_wall_resets=0)
-        self._sighting: dict[str, tuple[float, float]] = {}  # an end wall's last unconfirmed sighting (value, var)
-        self._disputes: dict[str, list[tuple[float, float]]] = {}  # a mapped end wall's rejected sightings in a row
+        self.sightings = EndWallSightings(eskf.gate_chi2[1], settings.end_wall_reset_sightings)
         self.placed: dict[str, int] = {}  # how many times each landmark was placed (added, or again)
         self.vision_log: list[tuple[int, str, bool]] = []  # (stamp, kind, accepted) of every vision update
 
@@ -209,7 +206,7 @@ class NavigationFilter:
         value = (z - h) * sign + (self.f.x.landmarks[i - N_CORE] if i is not None else 0.0)
         value_var = var + J @ self.f.P[:N_CORE, :N_CORE] @ J  # the landmark this sighting alone places
         if landmark and i is None:
-            if kind == END_WALL and not self._confirmed(landmark, value, value_var):
+            if kind == END_WALL and not self.sightings.confirmed(landmark, (value, value_var)):
                 self.counters["end_wall_unconfirmed"] += 1
                 return False
             self._place(landmark, value, -sign * J, var)
@@ -217,7 +214,7 @@ class NavigationFilter:
             return True
         ok = self.f.update([z - h], H, np.array([[var]]))[0].accepted
         self._count(kind, ok)
-        if kind == END_WALL and self._disputed(landmark, ok, value, value_var):
+        if kind == END_WALL and self.sightings.disputed(landmark, ok, (value, value_var)):
             self.f.remove_landmark(landmark)
             self._place(landmark, value, -sign * J, var)
             self.counters["end_wall_resets"] += 1
@@ -226,33 +223,6 @@ class NavigationFilter:
     def _place(self, landmark: str, value: float, J_core: np.ndarray, var: float) -> None:
         self.f.add_landmark(landmark, value, J_core, var)
         self.placed[landmark] = self.placed.get(landmark, 0) + 1
-
-    def _agrees(self, last: tuple[float, float] | None, value: float, var: float) -> bool:
-        """Whether two sightings of a landmark agree: the squared difference of their values
-        within the 1-dof gate of their summed variances."""
-        return last is not None and (value - last[0]) ** 2 <= self.f.gate_chi2[1] * (var + last[1])
-
-    def _confirmed(self, landmark: str, value: float, var: float) -> bool:
-        """Whether this sighting of a landmark not yet in the map agrees with the one before it;
-        else it is kept as the one the next must agree with."""
-        if self._agrees(self._sighting.get(landmark), value, var):
-            return True
-        self._sighting[landmark] = (value, var)
-        return False
-
-    def _disputed(self, landmark: str, accepted: bool, value: float, var: float) -> bool:
-        """Whether this sighting of a mapped end wall, rejected, is the last of
-        ``end_wall_reset_sightings`` rejected in a row that each agree with the one before."""
-        run = self._disputes.pop(landmark, [])
-        if accepted:
-            return False
-        if run and not self._agrees(run[-1], value, var):
-            run = []
-        run.append((value, var))
-        if len(run) < self.settings.end_wall_reset_sightings:
-            self._disputes[landmark] = run
-            return False
-        return True
 
     def _line(self, a: np.ndarray, landmark: str | None, sign: float) -> tuple[float, np.ndarray, np.ndarray]:
         """h = a.c + sign l at the nominal state, its Jacobian H (1 x n; without the landmark's entry
