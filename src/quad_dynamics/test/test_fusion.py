@@ -268,14 +268,14 @@ def end_walls_seen(nav: FusedNavigation, ends: list[float], sigma: float = 0.3) 
 
 def test_an_end_wall_gated_out_in_agreeing_sightings_is_placed_again():
     """A line across the corridor 13 m ahead confirmed by two sightings, then the real end wall at 30 m:
-    its first two sightings are rejected and the map keeps 13 m; at the third (the setting), the
-    map's end wall is placed again from it, and the next sighting is fused."""
+    its first sighting is rejected and the map keeps 13 m; at the second (the setting), also
+    rejected, the map's end wall is placed again from it, and the next sighting is fused."""
     nav = at_rest(seed=6)
-    walls = end_walls_seen(nav, [13.0, 13.05, 30.0, 30.1, 29.95, 30.0])
-    assert walls[0] is None and all(abs(w - (REST[0] + 13.05)) < 0.1 for w in walls[1:4])
-    assert abs(walls[4] - (REST[0] + 29.95)) < 0.05 and abs(walls[5] - (REST[0] + 30.0)) < 0.2
+    walls = end_walls_seen(nav, [13.0, 13.05, 30.0, 30.1, 30.0])
+    assert walls[0] is None and all(abs(w - (REST[0] + 13.05)) < 0.1 for w in walls[1:3])
+    assert abs(walls[3] - (REST[0] + 30.1)) < 0.05 and abs(walls[4] - (REST[0] + 30.0)) < 0.2
     c = nav.filter.counters
-    assert (c["end_wall_rejected"], c["end_wall_resets"], c["end_wall_accepted"]) == (3, 1, 1)
+    assert (c["end_wall_rejected"], c["end_wall_resets"], c["end_wall_accepted"]) == (2, 1, 1)
     assert nav.filter.f.n == 20  # the core and one landmark: the first one marginalised out
 
 
@@ -283,15 +283,16 @@ def test_rejected_end_wall_sightings_that_disagree_leave_the_map_alone():
     """Rejected sightings far from the mapped end wall but not agreeing with each other (20, 30, 25,
     35 m) never place it again, nor does one interrupted by an accepted sighting."""
     nav = at_rest(seed=6)
-    walls = end_walls_seen(nav, [13.0, 13.05, 20.0, 30.0, 25.0, 35.0, 30.0, 30.0, 13.0, 30.0])
+    walls = end_walls_seen(nav, [13.0, 13.05, 20.0, 30.0, 25.0, 35.0, 30.0, 13.0, 30.0])
     assert all(abs(w - (REST[0] + 13.0)) < 0.1 for w in walls[1:])
     c = nav.filter.counters
-    assert (c["end_wall_rejected"], c["end_wall_resets"], c["end_wall_accepted"]) == (7, 0, 1)
+    assert (c["end_wall_rejected"], c["end_wall_resets"], c["end_wall_accepted"]) == (6, 0, 1)
 
 
 def test_a_setpoint_anchored_to_an_end_wall_placed_again_stays_put():
-    """The second corridor's end wall, mapped at 6 m, is placed again at 16 m by three agreeing
-    sightings the gate rejects: a setpoint anchored to it before does not follow the 10 m jump."""
+    """The second corridor's end wall, mapped at 6 m, is placed again at 16 m by two agreeing
+    sightings the gate rejects: a setpoint anchored to it before does not follow the 10 m jump
+    (nor the third sighting's correction)."""
     sim = QuadrotorSim(V, load_gains("improved"), start=tuple(REST[:4]), dt_s=DT, profile=MEMS,
                        filter_gains=load_filter(), fusion=options(), seed=5)
     second, direction = "corridor_+y", (0.0, 1.0)
