@@ -21,14 +21,10 @@ Measurement models (state and Jacobians: eskf.py):
   camera's centre c = p + R t_cam: the lateral offset n.c - l_n and the end-wall distance
   l_e - d.c. The first corridor's centre line is the world's x axis (l_n = 0 by definition of
   ``world``); every other centre line, and every end wall, is a landmark of the map, added
-  when first seen; an end wall only once two sightings in a row agree on it, and placed again
-  (marginalised out, added from the last sighting) once ``end_wall_reset_sightings`` in a row
-  are rejected by the gate and agree with each other (sightings.py): a lone line across the
-  corridor far ahead, taken into the map, gated out the real end wall after it and stopped
-  3-4 of 10 flights 11-16 m early; at 4 Hz such a line is picked in two frames in a row (EKF2
-  resets a state whose innovations fail their test for too long). A centre line is settled over
-  frames by the vision itself. Corridors are told apart by the direction they run in. The
-  corridor's height is not fused: it is /odom's own height (the vision's metric cue).
+  when first seen (an end wall: when sightings.py confirms it, which also says when one is
+  placed again or dropped). A centre line is settled over frames by the vision itself.
+  Corridors are told apart by the direction they run in. The corridor's height is not fused:
+  it is /odom's own height (the vision's metric cue).
 """
 from __future__ import annotations
 
@@ -93,12 +89,12 @@ class NavigationFilter:
         self.history: list[tuple[int, object, PeriodSample | None]] = [(t0_ns, eskf.snapshot(), None)]
         kinds = (ATTITUDE, LATERAL, END_WALL, FLOW, RANGE)
         self.counters = {f"{k}_{a}": 0 for k in kinds for a in ("accepted", "rejected")}
-        self.counters.update(vision_too_old=0, landmarks=0, end_wall_unconfirmed=0, end_wall_resets=0)
-        self.sightings = EndWallSightings(eskf.gate_chi2[1], settings.end_wall_reset_sightings)
-        self.placed: dict[str, int] = {}  # how many times each landmark was placed (added, or again)
+        self.counters.update(vision_too_old=0, landmarks=0, end_wall_unconfirmed=0, end_wall_resets=0,
+                             end_wall_dropped=0)
+        self.sightings = EndWallSightings(eskf.gate_chi2[1], settings.end_wall_reset_sightings,
+                                          settings.end_wall_missed_sightings)
+        self.placed: dict[str, int] = {}  # how many times each landmark was placed or dropped
         self.vision_log: list[tuple[int, str, bool]] = []  # (stamp, kind, accepted) of every vision update
-
-    # --- the two calls ---------------------------------------------------------------------------
 
     def period(self, sample: PeriodSample) -> None:
         """Fuse the due vision, then one period of sensor data ending at sample.t_ns."""
@@ -124,8 +120,6 @@ class NavigationFilter:
             self._at_stamp(stamp, batch)
             applied = True
         return applied
-
-    # --- internals -------------------------------------------------------------------------------
 
     def _sensors(self, sample: PeriodSample, count: bool) -> None:
         """Propagate over one period and fuse its flow and range (counted unless run again)."""
@@ -185,17 +179,23 @@ class NavigationFilter:
             self._count(ATTITUDE, ok)
             self.vision_log.append((m.t_ns, ATTITUDE, ok))
             return
-        d = np.array([m.direction[0], m.direction[1], 0.0])
-        normal = np.array([-d[1], d[0], 0.0])
-        scale = self.settings.vision_corridor_scale
+        d, end = np.array([m.direction[0], m.direction[1], 0.0]), f"end:{m.corridor}"
         if math.isfinite(m.lateral) and m.lateral_var >= 0.0:
-            ok = self._corridor_line(LATERAL, normal, m.lateral, m.lateral_var * scale,
+            ok = self._corridor_line(LATERAL, np.array([-d[1], d[0], 0.0]), m.lateral,
+                                     m.lateral_var * self.settings.vision_corridor_scale,
                                      None if m.corridor == REFERENCE_CORRIDOR else f"centre:{m.corridor}", -1.0)
             self.vision_log.append((m.t_ns, LATERAL, ok))
         if math.isfinite(m.end) and m.end_var >= 0.0:
-            ok = self._corridor_line(END_WALL, -d, m.end, m.end_var * self.settings.vision_end_wall_scale,
-                                     f"end:{m.corridor}", 1.0)
+            ok = self._corridor_line(END_WALL, -d, m.end, m.end_var * self.settings.vision_end_wall_scale, end, 1.0)
             self.vision_log.append((m.t_ns, END_WALL, ok))
+        elif self.f.index(end) is not None and self._sure_range(-d, end) and self.sightings.missed(end):
+            self.f.remove_landmark(end)
+            self.placed[end] += 1
+            self.counters["end_wall_dropped"] += 1
+
+    def _sure_range(self, a: np.ndarray, landmark: str) -> bool:
+        near, far = self.settings.end_wall_sure_m
+        return near <= self._line(a, landmark, 1.0)[0] <= far
 
     def _corridor_line(self, kind: str, a: np.ndarray, z: float, var: float, landmark: str | None,
                        sign: float) -> bool:
@@ -264,8 +264,6 @@ class NavigationFilter:
             h, H, _ = self._line(a, landmark, sign)
             out += [h + float(a @ shift), float(H[0] @ self.f.P @ H[0])]
         return out[0], out[1], out[2], out[3]
-
-    # --- what /odom carries --------------------------------------------------------------------
 
     def odometry(self) -> tuple[list[float], np.ndarray, np.ndarray]:
         """(state list of state.py, pose covariance 6x6 in ROS order x y z roll pitch yaw about the

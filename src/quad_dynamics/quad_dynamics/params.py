@@ -162,6 +162,8 @@ class FusionSettings:
     vision_end_wall_scale: float
     gate_chi2: list[float]
     end_wall_reset_sightings: int
+    end_wall_missed_sightings: int
+    end_wall_sure_m: list[float]
     history_s: float
 
 

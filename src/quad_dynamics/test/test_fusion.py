@@ -6,7 +6,7 @@ from dataclasses import replace
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from quad_dynamics.eskf import BG, exp_so3, inverse, log_so3
+from quad_dynamics.eskf import BG, N_CORE, exp_so3, inverse, log_so3
 from quad_dynamics.flight_computer import FusedNavigation, FusionOptions, quaternion_of
 from quad_dynamics.fusion import REFERENCE_CORRIDOR
 from quad_dynamics.imu import Sensors
@@ -276,7 +276,7 @@ def test_an_end_wall_gated_out_in_agreeing_sightings_is_placed_again():
     assert abs(walls[3] - (REST[0] + 30.1)) < 0.05 and abs(walls[4] - (REST[0] + 30.0)) < 0.2
     c = nav.filter.counters
     assert (c["end_wall_rejected"], c["end_wall_resets"], c["end_wall_accepted"]) == (2, 1, 1)
-    assert nav.filter.f.n == 20  # the core and one landmark: the first one marginalised out
+    assert nav.filter.f.n == N_CORE + 1  # the core and one landmark: the first one marginalised out
 
 
 def test_rejected_end_wall_sightings_that_disagree_leave_the_map_alone():
@@ -310,3 +310,17 @@ def test_a_setpoint_anchored_to_an_end_wall_placed_again_stays_put():
     assert nav.filter.counters["end_wall_resets"] == 1 and wall > 15.0
     x, y, _, _ = sim.target()
     assert abs(x - 1.1) < 0.05 and abs(y - 0.5) < 0.05
+
+
+def test_a_mapped_end_wall_not_seen_where_the_vision_sees_one_is_dropped():
+    """An end wall mapped 6 m ahead (two agreeing sightings), then corridor poses without one: the
+    third in a row drops it from the map; one 12 m ahead (outside end_wall_sure_m) stays, and so
+    does one whose misses a sighting interrupts."""
+    cases = (([6.0, 6.0, math.nan, math.nan, math.nan], 1), ([12.0, 12.0, math.nan, math.nan, math.nan], 0),
+             ([6.0, 6.0, math.nan, math.nan, 6.0, math.nan, math.nan], 0))
+    for ends, dropped in cases:
+        nav = at_rest(seed=6)
+        walls = end_walls_seen(nav, ends, sigma=0.05)
+        assert nav.filter.counters["end_wall_dropped"] == dropped
+        assert (walls[-1] is None) == bool(dropped) and all(w is not None for w in walls[1:-1])
+        assert nav.filter.f.n == N_CORE + 1 - dropped

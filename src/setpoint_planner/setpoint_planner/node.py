@@ -64,7 +64,7 @@ class PlannerNode(Node):
             align_deg=p["align_deg"], heading_source=p["heading_source"], lateral_source=p["lateral_source"],
             turn_trigger=p["turn_trigger"], centre_jump_m=p["centre_jump_m"],
             drift_lead=p["drift_lead"], end_wall_range_m=p["end_wall_range_m"], centre_first_m=p["centre_first_m"],
-            centre_first_holds=p["centre_first_holds"], centre_drifts=p["corridor_source"] == "vision"))
+            centre_first_holds=p["centre_first_holds"], from_map=p["corridor_source"] == "navigation"))
         self.safety = SafePlanner(self.planner, SafetyParams(
             wall_margin_m=p["wall_margin_m"], vision_timeout_s=p["vision_timeout_s"],
             landing_rate_mps=p["landing_rate_mps"], max_fallbacks=p["max_fallbacks"]))

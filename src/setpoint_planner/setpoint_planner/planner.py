@@ -148,7 +148,7 @@ class CorridorPlanner:
         while the odometry keeps drifting, but the drift's lag-1 correlation is only 0.2-0.6 (mems) and
         each pose's error enters the drift twice. Missed poses carry it no further. The fused
         navigation's centre line does not drift in its frame: its map moves with its estimate, and the
-        flight computer carries the setpoint along (params.centre_drifts False)."""
+        flight computer carries the setpoint along (params.from_map)."""
         if self.params.lateral_source == "vision" and self.centre_line is not None:
             lateral = self.axes()[1]
             centre = self.centre_line + self.centre_drift * self.params.drift_lead * lateral
@@ -221,7 +221,7 @@ class CorridorPlanner:
             if jump and self.outliers_in_row < OUTLIERS_TO_REANCHOR:
                 self.counters.corridor_outliers += 1
             else:
-                if self.centre_measured and not jump and self.params.centre_drifts:
+                if self.centre_measured and not jump and not self.params.from_map:
                     moved = float(left @ (centre - self.centre_line))
                     self.centre_drift = moved / (self.counters.updates - self.centre_update)
                 self.centre_line, self.centre_measured, self.outliers_in_row = centre, True, 0
@@ -229,6 +229,8 @@ class CorridorPlanner:
         if fix.end_m is not None and self.aligned:
             self.end_wall = camera + fix.end_m * forward
             self.end_sightings += fix.end_m <= self.params.end_wall_range_m
+        elif fix.end_m is None and self.params.from_map:
+            self.end_wall, self.end_sightings = None, 0  # the map dropped it
 
     def _place_turn(self, position: np.ndarray, fix: CorridorFix) -> None:
         """While the vehicle yaws at the turn and still faces the first corridor: its corridor pose

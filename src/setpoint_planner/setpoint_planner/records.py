@@ -37,8 +37,8 @@ class PlannerParams:
     end_wall_range_m: float  # an end wall sighted farther than this places it but counts no sighting
     centre_first_m: float    # a corridor's first advance waits until the vehicle is this near its centre line
     centre_first_holds: int  # for at most this many vision updates
-    centre_drifts: bool = True  # the centre line drifts in the odometry frame: the vision's corridor pose on a
-    # drifting estimate; not the fused navigation's own, whose map moves with its estimate
+    from_map: bool = False   # the corridor poses are the fused navigation's own, from its map: the centre line
+    # moves with its estimate (no drift in the odometry frame), and an end wall the map lacks is none
 
 
 @dataclass(frozen=True)

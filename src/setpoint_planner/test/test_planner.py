@@ -237,9 +237,9 @@ def test_the_centre_line_is_carried_along_the_drift_of_the_last_two_poses():
 
 
 def test_the_navigations_centre_line_is_not_carried_along_a_drift():
-    """The same poses from the fused navigation's map (centre_drifts False): the map moved, the
+    """The same poses from the fused navigation's map (from_map): the map moved, the
     odometry with it; the setpoint goes on the latest centre line itself."""
-    planner = CorridorPlanner(dataclasses.replace(params(lateral="vision", drift_lead=0.5), centre_drifts=False))
+    planner = CorridorPlanner(dataclasses.replace(params(lateral="vision", drift_lead=0.5), from_map=True))
     R = np.eye(3)
     for k in range(3):
         sp = planner.advance_setpoint(np.array([float(k), 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0,
@@ -247,6 +247,18 @@ def test_the_navigations_centre_line_is_not_carried_along_a_drift():
     assert planner.centre_drift == 0.0 and sp.position[1] == pytest.approx(0.08, abs=1e-9)
     sp = planner.advance_setpoint(np.array([3.0, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, None)
     assert sp.position[1] == pytest.approx(0.08, abs=1e-9)
+
+
+def test_an_end_wall_the_navigations_map_dropped_takes_no_turn():
+    """An end wall 7 m ahead, twice, then poses without one: the vision's poses keep it where they
+    put it (unseen in a frame), and the turn is taken 2.4 m before it; the fused navigation's, from
+    its map, dropped it, and the vehicle goes on."""
+    for from_map, phase in ((False, Phase.LAST_CORRIDOR), (True, Phase.FIRST_CORRIDOR)):
+        planner = CorridorPlanner(dataclasses.replace(params(lateral="vision", trigger="vision"), from_map=from_map))
+        R = np.eye(3)
+        for x, end in ((0.0, 7.0), (1.0, 6.0), (2.0, None), (4.6, None)):
+            planner.advance_setpoint(np.array([x, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 30.0, fix(0.0, end))
+        assert planner.phase is phase
 
 
 def test_an_end_wall_seen_once_takes_no_turn():
