@@ -71,7 +71,6 @@ class CorridorPlanner:
     centred: bool = False              # the vehicle reached this corridor's centre line (its first advance is made)
     centre_holds: int = 0              # vision updates this corridor waited for it
     centre_holds_measured: int = 0     # of them, those with its centre line measured
-    width_m: float | None = None       # the first corridor's width as the vision measured it (its last pose's)
 
     def __post_init__(self) -> None:
         if self.phase is None:
@@ -210,8 +209,6 @@ class CorridorPlanner:
             self.counters.corridor_dead_reckoned += self.centre_line is not None or self.end_wall is not None
             return
         self.counters.corridor_fixes += 1
-        if self.phase is Phase.FIRST_CORRIDOR and fix.width_m is not None:
-            self.width_m = fix.width_m
         forward, left = self.axes()
         camera = position + fix.camera_offset
         if fix.lateral_m is not None:
@@ -234,7 +231,7 @@ class CorridorPlanner:
 
     def _place_turn(self, position: np.ndarray, fix: CorridorFix) -> None:
         """While the vehicle yaws at the turn and still faces the first corridor: its corridor pose
-        re-places the held turn point, on the first corridor's centre line and turn_offset() before
+        re-places the held turn point, on the first corridor's centre line and turn_offset_m before
         its end wall (seed §5.3), against the odometry's drift during the yaw. Until the new
         corridor's own pose is seen, its centre line passes through that point."""
         if fix.lateral_m is None and fix.end_m is None:
@@ -246,16 +243,9 @@ class CorridorPlanner:
         if fix.lateral_m is not None:
             self.setpoint -= float(left @ (self.setpoint - camera) + fix.lateral_m) * left
         if fix.end_m is not None:
-            self.setpoint += float(forward @ (camera - self.setpoint) + fix.end_m - self.turn_offset()) * forward
+            self.setpoint += float(forward @ (camera - self.setpoint) + fix.end_m - self.params.turn_offset_m) * forward
         if not self.centre_measured:
             self.centre_line = self.setpoint.copy()
-
-    def turn_offset(self) -> float:
-        """From the end wall to the next corridor's centre line: half the width the vision measured,
-        turn_offset_m (the scene's) before it has. The vision's end wall and side walls are both its
-        floor lines, at the skirting's face (1.5 cm inside each wall): their half-width places the
-        turn point on the next centre line, where the scene's put it 1.5 cm short."""
-        return 0.5 * self.width_m if self.width_m is not None else self.params.turn_offset_m
 
     def _yaw_at_turn_point(self, position: np.ndarray) -> None:
         """The yaw to the new corridor is commanded once the vehicle is within turn_yaw_within_m of
@@ -278,7 +268,7 @@ class CorridorPlanner:
         vehicle faces it: the corner is not cut, and the front range looks down the new corridor
         before it can end the mission."""
         forward = self.axes()[0]
-        along = float(forward @ (position - self.setpoint)) + ahead - self.turn_offset()
+        along = float(forward @ (position - self.setpoint)) + ahead - self.params.turn_offset_m
         self.setpoint = self.setpoint + along * forward
         turned = self.R_world_corridor @ self.corridor_axis_after_turn()
         self.yaw_held = self.yaw

@@ -26,7 +26,7 @@ class PlannerParams:
     turn_distance_m: float   # front range below which the turn is taken, metres
     stop_distance_m: float   # front range below which the mission ends (last corridor), metres
     turn: str | None         # 'left' | 'right' | None, from the scene file
-    turn_offset_m: float     # end wall to the next centre line, before the vision measured the width (half the scene's)
+    turn_offset_m: float     # distance from the end wall to the next corridor's centre line (half the width)
     turn_yaw_within_m: float  # the yaw at the turn is commanded once the vehicle is this near the turn point
     align_deg: float         # after the turn, advance (and trust the front range) once the yaw is this close
     heading_source: str      # 'vision' (eq. 4.1) | 'odometry' (the odometry frame's own axes)

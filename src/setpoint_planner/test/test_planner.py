@@ -178,20 +178,6 @@ def test_vision_trigger_takes_the_turn_and_stops_from_the_end_wall_distance(turn
     np.testing.assert_allclose(sp.position, [38.8, sign * 8.0, 1.5], atol=1e-9)
 
 
-def test_the_turn_point_is_half_the_measured_width_before_the_vision_s_end_wall():
-    """The vision measures the width and the end wall to its floor lines, at the skirting's face
-    (2.37 m for a 2.4 m corridor): the turn point lies half that width (1.185 m) before the end
-    wall it saw, not the scene's 1.2 m; without a measured width, the scene's."""
-    for width, turn_x in ((2.37, 40.0 - 1.185), (None, 40.0 - 1.2)):
-        planner = CorridorPlanner(params("left", lateral="vision", trigger="vision"))
-        R = np.eye(3)
-        for x in (36.6, 37.6):
-            planner.advance_setpoint(np.array([x, 0.0, 1.5]), R, R_BASE_CAM, perfect_vision(R), 9.0,
-                                     dataclasses.replace(fix(0.0, 40.0 - x), width_m=width))
-        assert planner.phase is Phase.LAST_CORRIDOR
-        assert planner.setpoint[0] == pytest.approx(turn_x, abs=1e-9)
-
-
 def test_the_held_turn_point_follows_the_first_corridors_pose_while_the_vehicle_yaws():
     """During the yaw at the turn, a corridor pose still along the first corridor re-places the
     held point (its centre line, turn_offset_m before its end wall) in the drifting odometry frame;
