@@ -28,7 +28,7 @@ class EndWallSightings:
     def __init__(self, gate_1dof: float, reset_after: int, drop_after: int):
         self.gate, self.reset_after, self.drop_after = gate_1dof, reset_after, drop_after
         self._last: dict[str, Sighting] = {}
-        self._rejected: dict[str, list[Sighting]] = {}
+        self._rejected: dict[str, tuple[Sighting, int]] = {}  # the last rejected sighting, how many in a row
         self._missed: dict[str, int] = {}
 
     def agree(self, a: Sighting | None, b: Sighting) -> bool:
@@ -46,14 +46,12 @@ class EndWallSightings:
         """Whether this sighting of a mapped end wall, rejected, is the last of ``reset_after``
         rejected in a row that each agree with the one before (the run then starts again)."""
         self._missed.pop(landmark, None)
-        run = self._rejected.pop(landmark, [])
+        last, n = self._rejected.pop(landmark, (None, 0))
         if accepted:
             return False
-        if run and not self.agree(run[-1], sighting):
-            run = []
-        run.append(sighting)
-        if len(run) < self.reset_after:
-            self._rejected[landmark] = run
+        n = n + 1 if self.agree(last, sighting) else 1
+        if n < self.reset_after:
+            self._rejected[landmark] = (sighting, n)
             return False
         return True
 
